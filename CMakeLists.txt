@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.25)
+project(orowan VERSION 0.1.0 LANGUAGES C CXX)
+
+# ---------------------------------------------------------------------------------------------
+# Build options
+# ---------------------------------------------------------------------------------------------
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# The kernel's pair loops are written to vectorise; AVX2+FMA (x86-64-v3) is what the
+# benchmarks are quoted for. Set OROWAN_ARCH=x86-64 for old machines (slower, same physics).
+set(OROWAN_ARCH "x86-64-v3" CACHE STRING "Target micro-architecture passed to -march")
+option(OROWAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OROWAN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(OROWAN_BUILD_BENCH "Build the benchmarks in bench/" ON)
+
+add_library(orowan_options INTERFACE)
+target_compile_options(orowan_options INTERFACE
+  -Wall -Wextra -Wpedantic
+  -march=${OROWAN_ARCH}
+  # sqrt without errno so that it vectorises; no other fast-math licence is taken, so results
+  # stay IEEE and bit-reproducible.
+  -fno-math-errno
+  # FMA contraction is off so that the kernel's rounding does not depend on which loops the
+  # compiler happens to vectorise (determinism across builds of the same source).
+  -ffp-contract=off
+  -fopenmp-simd
+  $<$<CONFIG:Release>:-O3>)
+if(OROWAN_SANITIZE)
+  target_compile_options(orowan_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(orowan_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# Dependencies: all from Debian 12 packages (see README, "Install").
+# ---------------------------------------------------------------------------------------------
+find_package(MPI REQUIRED COMPONENTS C)
+set(HDF5_PREFER_PARALLEL TRUE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+if(NOT HDF5_IS_PARALLEL)
+  message(FATAL_ERROR
+    "orowan needs the MPI-enabled (parallel) HDF5, but CMake found a serial one "
+    "(${HDF5_C_LIBRARIES}). Install it with: apt-get install libhdf5-openmpi-dev")
+endif()
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(spdlog REQUIRED)
+find_package(yaml-cpp REQUIRED)   # exports the target `yaml-cpp` (0.7.0)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(kernel)
+add_subdirectory(engine)
+add_subdirectory(reduce)
+add_subdirectory(app)
+
+if(OROWAN_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(OROWAN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,47 @@
+#pragma once
+// Constants of one contact law instance, derived once per run from the material, the nominal
+// restitution e, the particle friction mu_p and the time step.
+
+#include "material.hpp"
+#include "tsuji_damping.hpp"
+
+namespace orowan::kernel {
+
+struct ContactConstants {
+  double diameter = 0.0;              // d [m]: spheres i, j touch when |r_i - r_j| < d
+  double normal_stiffness = 0.0;      // k_n [N/m^{3/2}]
+  double damping_prefactor = 0.0;     // kappa(e) sqrt(m_eff k_n): eta = prefactor xi^{1/4} [kg/s]
+  double tangential_stiffness = 0.0;  // k_t [N/m^{3/2}]
+  double friction = 0.0;              // mu_p, Coulomb cap |F_t| <= mu_p |F_n|
+  double time_step = 0.0;             // dt [s], for the tangential displacement increment
+};
+
+inline ContactConstants make_contact_constants(const Material& material, double restitution,
+                                               double friction, double time_step) {
+  ContactConstants constants;
+  constants.diameter = material.diameter;
+  constants.normal_stiffness = hertz_stiffness(material);
+  constants.damping_prefactor =
+      tsuji_kappa(restitution) * std::sqrt(effective_mass(material) * constants.normal_stiffness);
+  constants.tangential_stiffness = mindlin_stiffness(material);
+  constants.friction = friction;
+  constants.time_step = time_step;
+  return constants;
+}
+
+// What a pair loop hands to a contact law: relative state of sphere i with respect to j.
+struct PairKinematics {
+  double dx, dy;      // r_i - r_j (periodic image applied) [m]
+  double dvx, dvy;    // v_i - v_j [m/s]
+  double spin_sum;    // omega_i + omega_j [rad/s] (only read by laws that need rotation)
+};
+
+// What a contact law returns: the force on i from j (the force on j is its negative), the
+// torque it exerts on each of i and j (same sign on both, lever arm d/2 - xi/2), and the overlap.
+struct PairForce {
+  double fx, fy;    // [N]
+  double torque;    // [N m], about z, added to both spheres
+  double overlap;   // xi = d - r [m], 0 when not touching
+};
+
+}  // namespace orowan::kernel

@@ -1,0 +1,57 @@
+#pragma once
+// Frictionless Hertz contact with Tsuji damping: the normal part of every contact law here.
+//
+//   n = (r_i - r_j)/r,  xi = d - r > 0,  v_n = -(v_i - v_j).n  (approach speed)
+//   F_n = k_n xi^{3/2} + eta v_n,   eta = kappa(e) sqrt(m_eff k_n sqrt(xi))
+// (Hertz elastic force; damping: Tsuji et al., Powder Technol. 71 (1992) 239, in the LAMMPS
+// 2021 form, see tsuji_damping.hpp). No clamp on F_n: at the end of a contact the damped force
+// may be attractive, as in LAMMPS without `limit_damping`.
+//
+// Written branch-free (the non-touching case computes with r = d, i.e. xi = 0) so that the
+// generic pair loop vectorises it.
+
+#include <cmath>
+
+#include "contact_constants.hpp"
+
+namespace orowan::kernel {
+
+// The normal contact of one pair, kept for the tangential sub-model.
+struct NormalContact {
+  bool touching;
+  double nx, ny;       // unit normal from j to i
+  double overlap;      // xi [m]
+  double sqrt_overlap; // sqrt(xi)
+  double damping;      // eta [kg/s]
+  double force;        // F_n [N], positive = repulsive
+};
+
+inline NormalContact hertz_tsuji_normal(const ContactConstants& c, const PairKinematics& k) {
+  NormalContact n;
+  const double r2 = k.dx * k.dx + k.dy * k.dy;
+  const double d2 = c.diameter * c.diameter;
+  n.touching = r2 < d2;
+  const double r = std::sqrt(n.touching ? r2 : d2);
+  const double inverse_r = 1.0 / r;
+  n.nx = k.dx * inverse_r;
+  n.ny = k.dy * inverse_r;
+  n.overlap = c.diameter - r;
+  n.sqrt_overlap = std::sqrt(n.overlap);
+  n.damping = c.damping_prefactor * std::sqrt(n.sqrt_overlap);
+  const double normal_velocity = k.dvx * n.nx + k.dvy * n.ny;  // = -v_n
+  n.force = c.normal_stiffness * n.overlap * n.sqrt_overlap - n.damping * normal_velocity;
+  return n;
+}
+
+struct HertzTsuji {
+  static constexpr bool needs_history = false;
+  static constexpr bool needs_rotation = false;
+  ContactConstants constants;
+
+  PairForce evaluate(const PairKinematics& k) const {
+    const NormalContact n = hertz_tsuji_normal(constants, k);
+    return {n.force * n.nx, n.force * n.ny, 0.0, n.overlap};
+  }
+};
+
+}  // namespace orowan::kernel

@@ -1,0 +1,31 @@
+#pragma once
+// Everything that defines one simulation of the bicrystal, and its validation.
+
+#include <string>
+
+#include "bicrystal.hpp"
+#include "material.hpp"
+
+namespace orowan::kernel {
+
+struct Scene {
+  Material material;
+  BicrystalShape shape;
+  double restitution = 0.4;     // nominal e typed into LAMMPS' tsuji damping, 0 < e <= 1
+  double time_step = 8.9e-6;    // dt [s]
+  double skin_fraction = 0.3;   // neighbour skin in units of d
+};
+
+struct ShearSettings {
+  double shear_rate = 1.0;  // [1/s]; top wall speed v_w = shear_rate H
+  double friction = 0.0;    // mu_p >= 0
+};
+
+// Throws std::invalid_argument naming the parameter, its value and what is expected, e.g.
+// "rows (N_y) = 41: must be even". `allow_unstable_time_step` skips only the time-step bound
+// (for studies that deliberately go past it; the blow-up detector still watches the run).
+void validate(const Scene& scene, bool allow_unstable_time_step = false);
+void validate(const ShearSettings& settings);
+void validate_step_count(const std::string& name, long steps);
+
+}  // namespace orowan::kernel

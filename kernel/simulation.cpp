@@ -1,0 +1,351 @@
+#include "simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "bicrystal.hpp"
+#include "velocity_verlet.hpp"
+
+namespace orowan::kernel {
+
+Simulation::Simulation(const Scene& scene)
+    : Simulation(scene, build_bicrystal(scene.shape, scene.material),
+                 bicrystal_geometry(scene.shape, scene.material).box) {
+  validate(scene, /*allow_unstable_time_step=*/true);  // the caller decides on the dt bound
+  health_limits_.min_coordination = 1.0;
+}
+
+Simulation::Simulation(const Scene& scene, Particles particles, const Box& box)
+    : scene_(scene), box_(box), particles_(std::move(particles)) {
+  inverse_mass_ = 1.0 / particle_mass(scene_.material);
+  inverse_inertia_ = 1.0 / moment_of_inertia(scene_.material);
+  list_.skin = scene_.skin_fraction * scene_.material.diameter;
+  list_.cutoff = scene_.material.diameter + list_.skin;
+  health_limits_.min_coordination = 0.0;
+}
+
+void Simulation::start_frozen(double friction) { start(WallProtocol::frozen, friction, 0.0); }
+
+void Simulation::start_relaxation() { start(WallProtocol::relaxation, 0.0, 0.0); }
+
+void Simulation::start_shear(const ShearSettings& settings) {
+  validate(settings);
+  start(WallProtocol::shear, settings.friction, settings.shear_rate);
+}
+
+void Simulation::start(WallProtocol protocol, double friction, double shear_rate) {
+  failure_.reset();
+  step_ = 0;
+  friction_ = friction;
+  shear_rate_ = shear_rate;
+  frictional_ = friction > 0.0 || force_general_law_;
+  if (!frictional_) std::fill(particles_.omega.begin(), particles_.omega.end(), 0.0);
+
+  // Walls: the bottom row is at rest; the top row's velocity is set by its protocol.
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    if (particles_.is_mobile(i)) continue;
+    particles_.vx[i] = particles_.vy[i] = particles_.omega[i] = 0.0;
+  }
+  wall_ = TopWall{};
+  wall_.protocol = protocol;
+  if (protocol == WallProtocol::shear) {
+    wall_.start_shear(particles_, shear_rate * box_.height);
+    for (std::size_t i = particles_.mobile_end; i < particles_.size(); ++i) {
+      particles_.vx[i] = wall_.velocity;
+    }
+  }
+
+  history_ = TangentialHistory{};
+  rebuild_neighbor_list();
+  if (frictional_) history_.resize_for(list_);
+  compute_forces(/*update_history=*/false, /*record=*/true);
+  finish_observables();
+}
+
+void Simulation::advance(long steps, long record_interval, const Recorder& recorder) {
+  for (long s = 0; s < steps && !failure_; ++s) {
+    const bool record = record_interval > 0 && (step_ + 1) % record_interval == 0;
+    step_once(record);
+    if (record && !failure_ && recorder) recorder(observables_);
+  }
+}
+
+// One velocity-Verlet step (LAMMPS fix nve/sphere order):
+//   - half kick and drift of the mobile particles (and half kick of spins with friction)
+//   - the top wall follows its protocol
+//   - rebuild the neighbour list if anything moved more than half the skin
+//   - forces (plus virial and contact count on recording steps)
+//   - second half kick
+void Simulation::step_once(bool record) {
+  const double dt = scene_.time_step;
+  const std::size_t begin = particles_.mobile_begin, end = particles_.mobile_end;
+  double max_displacement_squared =
+      half_kick_and_drift(particles_, begin, end, dt, inverse_mass_, list_);
+  if (frictional_) half_kick_spins(particles_, begin, end, dt, inverse_inertia_);
+  ++step_;
+  max_displacement_squared = std::max(max_displacement_squared, move_top_wall());
+  if (!(max_displacement_squared < std::numeric_limits<double>::max())) {
+    failure_ = Failure{step_, "non-finite position (NaN or inf)"};
+    return;
+  }
+  const double half_skin = 0.5 * list_.skin;
+  if (max_displacement_squared > half_skin * half_skin) rebuild_neighbor_list();
+  if (failure_) return;
+  compute_forces(/*update_history=*/true, record);
+  half_kick(particles_, begin, end, dt, inverse_mass_);
+  if (frictional_) half_kick_spins(particles_, begin, end, dt, inverse_inertia_);
+  if (wall_.protocol == WallProtocol::relaxation) {
+    wall_.velocity += 0.5 * dt * inverse_mass_ * wall_mean_force_;
+    for (std::size_t i = end; i < particles_.size(); ++i) particles_.vx[i] = wall_.velocity;
+  }
+  if (record) {
+    finish_observables();
+    check_health_at_record();
+  }
+}
+
+// Moves the top wall row by its protocol; returns its largest squared displacement since the
+// neighbour list was built.
+double Simulation::move_top_wall() {
+  const double dt = scene_.time_step;
+  double* const x = particles_.x.data();
+  double* const vx = particles_.vx.data();
+  const std::size_t begin = particles_.mobile_end, end = particles_.size();
+  switch (wall_.protocol) {
+    case WallProtocol::frozen:
+      return 0.0;
+    case WallProtocol::relaxation:
+      wall_.velocity += 0.5 * dt * inverse_mass_ * wall_mean_force_;
+      wall_.displacement += dt * wall_.velocity;
+      for (std::size_t i = begin; i < end; ++i) {
+        vx[i] = wall_.velocity;
+        x[i] += dt * vx[i];
+      }
+      break;
+    case WallProtocol::shear:
+      wall_.displacement = wall_.shear_displacement(step_, dt);
+      for (std::size_t i = begin; i < end; ++i) {
+        x[i] = wall_.start_x[i - begin] + wall_.displacement - wall_.image_shift[i - begin];
+      }
+      break;
+  }
+  double max_displacement_squared = 0.0;
+  for (std::size_t i = begin; i < end; ++i) {
+    const double dx = x[i] - list_.x_at_build[i];
+    max_displacement_squared = std::max(max_displacement_squared, dx * dx);
+  }
+  return max_displacement_squared;
+}
+
+void Simulation::rebuild_neighbor_list() {
+  const double length = box_.length;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    const double shift = length * std::floor(particles_.x[i] / length);
+    if (shift == 0.0) continue;
+    particles_.x[i] -= shift;
+    if (wall_.protocol == WallProtocol::shear && i >= particles_.mobile_end) {
+      wall_.image_shift[i - particles_.mobile_end] += shift;
+    }
+  }
+  for (std::size_t i = particles_.mobile_begin; i < particles_.mobile_end; ++i) {
+    const double y = particles_.y[i];
+    if (y < -scene_.material.diameter || y > box_.height + scene_.material.diameter) {
+      failure_ = Failure{step_, fmt::format("particle {} escaped the walls (y = {:.3g} d)", i,
+                                            y / scene_.material.diameter)};
+      return;
+    }
+  }
+  if (frictional_ && !history_.x.empty()) {
+    NeighborList old_list = list_;
+    list_.build(particles_, box_);
+    history_.carry_over(old_list, list_);
+  } else {
+    list_.build(particles_, box_);
+  }
+  ++neighbor_builds_;
+}
+
+void Simulation::compute_forces(bool update_history, bool record) {
+  const ContactConstants constants =
+      make_contact_constants(scene_.material, scene_.restitution, friction_, scene_.time_step);
+  if (frictional_) {
+    const HertzMindlinTsuji law{constants};
+    if (record) {
+      compute_pair_forces<HertzMindlinTsuji, true>(law, list_, particles_, history_,
+                                                   update_history, scratch_, &sums_);
+    } else {
+      compute_pair_forces<HertzMindlinTsuji, false>(law, list_, particles_, history_,
+                                                    update_history, scratch_, nullptr);
+    }
+  } else {
+    const HertzTsuji law{constants};
+    if (record) {
+      compute_pair_forces<HertzTsuji, true>(law, list_, particles_, history_, false, scratch_,
+                                            &sums_);
+    } else {
+      compute_pair_forces<HertzTsuji, false>(law, list_, particles_, history_, false, scratch_,
+                                             nullptr);
+    }
+  }
+  if (wall_.protocol == WallProtocol::relaxation) wall_mean_force_ = wall_.mean_force_x(particles_);
+}
+
+void Simulation::finish_observables() {
+  const double mass = 1.0 / inverse_mass_;
+  const double inertia = 1.0 / inverse_inertia_;
+  double mvxx = 0.0, mvyy = 0.0, mvxy = 0.0, spin2 = 0.0;
+  for (std::size_t i = particles_.mobile_begin; i < particles_.mobile_end; ++i) {
+    mvxx += particles_.vx[i] * particles_.vx[i];
+    mvyy += particles_.vy[i] * particles_.vy[i];
+    mvxy += particles_.vx[i] * particles_.vy[i];
+    spin2 += particles_.omega[i] * particles_.omega[i];
+  }
+  mvxx *= mass;
+  mvyy *= mass;
+  mvxy *= mass;
+  double wall_fx = 0.0, wall_fy = 0.0;
+  for (std::size_t i = particles_.mobile_end; i < particles_.size(); ++i) {
+    wall_fx += particles_.fx[i];
+    wall_fy += particles_.fy[i];
+  }
+  const double volume = box_.volume();
+  const double mobile = static_cast<double>(particles_.mobile_count());
+  Observables& o = observables_;
+  o.step = step_;
+  o.time = static_cast<double>(step_) * scene_.time_step;
+  o.strain = wall_.protocol == WallProtocol::shear ? shear_rate_ * o.time : 0.0;
+  o.sigma_xx = (mvxx + sums_.virial_xx) / volume;
+  o.sigma_yy = (mvyy + sums_.virial_yy) / volume;
+  o.sigma_xy = (mvxy + sums_.virial_xy) / volume;
+  o.sigma_yx = (mvxy + sums_.virial_yx) / volume;
+  o.coordination = mobile > 0.0 ? sums_.mobile_contacts / mobile : 0.0;
+  o.coordination_deficit = 6.0 * mobile - sums_.mobile_contacts;
+  o.kinetic_energy = 0.5 * (mvxx + mvyy) + 0.5 * inertia * spin2;
+  o.elastic_energy = sums_.elastic_energy;
+  o.wall_force_x = wall_fx;
+  o.wall_force_y = wall_fy;
+  o.wall_displacement = wall_.displacement;
+  o.max_overlap = sums_.max_overlap;
+}
+
+void Simulation::check_health_at_record() {
+  const Observables& o = observables_;
+  const double d = scene_.material.diameter;
+  if (!std::isfinite(o.kinetic_energy) || !std::isfinite(o.sigma_yy) ||
+      !std::isfinite(o.sigma_xy)) {
+    failure_ = Failure{step_, "non-finite state (NaN or inf in energy or stress)"};
+  } else if (o.max_overlap > health_limits_.max_overlap_fraction * d) {
+    failure_ = Failure{step_, fmt::format("overlap {:.3g} d exceeds the physical bound {:.3g} d",
+                                          o.max_overlap / d, health_limits_.max_overlap_fraction)};
+  } else if (o.coordination < health_limits_.min_coordination) {
+    failure_ = Failure{step_, fmt::format("contact network lost (Z = {:.3g} < {:.3g})",
+                                          o.coordination, health_limits_.min_coordination)};
+  }
+}
+
+std::vector<int> Simulation::contact_numbers() const {
+  std::vector<int> count(particles_.size(), 0);
+  const double d2 = scene_.material.diameter * scene_.material.diameter;
+  for (std::size_t p = 0; p < list_.size(); ++p) {
+    const std::int32_t i = list_.first[p], j = list_.second[p];
+    const double dx = particles_.x[i] - particles_.x[j] - list_.shift_x[p];
+    const double dy = particles_.y[i] - particles_.y[j];
+    if (dx * dx + dy * dy < d2) {
+      ++count[i];
+      ++count[j];
+    }
+  }
+  return count;
+}
+
+Checkpoint Simulation::checkpoint() const {
+  Checkpoint c;
+  const Particles& p = particles_;
+  c.reals = {{"x", p.x},
+             {"y", p.y},
+             {"vx", p.vx},
+             {"vy", p.vy},
+             {"omega", p.omega},
+             {"fx", p.fx},
+             {"fy", p.fy},
+             {"torque", p.torque},
+             {"list_shift_x", list_.shift_x},
+             {"list_virial_weight", list_.virial_weight},
+             {"list_x_at_build", list_.x_at_build},
+             {"list_y_at_build", list_.y_at_build},
+             {"history_x", history_.x},
+             {"history_y", history_.y},
+             {"wall_start_x", wall_.start_x},
+             {"wall_image_shift", wall_.image_shift},
+             {"scalars",
+              {wall_.velocity, wall_.displacement, wall_mean_force_, shear_rate_, friction_}}};
+  const auto to64 = [](const std::vector<std::int32_t>& v) {
+    return std::vector<std::int64_t>(v.begin(), v.end());
+  };
+  c.integers = {{"list_first", to64(list_.first)},
+                {"list_second", to64(list_.second)},
+                {"list_group_begin", to64(list_.group_begin)},
+                {"state",
+                 {step_, static_cast<std::int64_t>(wall_.protocol), frictional_ ? 1 : 0,
+                  static_cast<std::int64_t>(neighbor_builds_),
+                  static_cast<std::int64_t>(p.mobile_begin),
+                  static_cast<std::int64_t>(p.mobile_end)}}};
+  return c;
+}
+
+void Simulation::restore(const Checkpoint& c) {
+  const auto real = [&](const char* name) -> const std::vector<double>& {
+    const auto it = c.reals.find(name);
+    if (it == c.reals.end()) throw std::invalid_argument(fmt::format("checkpoint lacks '{}'", name));
+    return it->second;
+  };
+  const auto integer = [&](const char* name) -> const std::vector<std::int64_t>& {
+    const auto it = c.integers.find(name);
+    if (it == c.integers.end()) {
+      throw std::invalid_argument(fmt::format("checkpoint lacks '{}'", name));
+    }
+    return it->second;
+  };
+  const auto to32 = [](const std::vector<std::int64_t>& v) {
+    return std::vector<std::int32_t>(v.begin(), v.end());
+  };
+  Particles& p = particles_;
+  p.x = real("x");
+  p.y = real("y");
+  p.vx = real("vx");
+  p.vy = real("vy");
+  p.omega = real("omega");
+  p.fx = real("fx");
+  p.fy = real("fy");
+  p.torque = real("torque");
+  list_.shift_x = real("list_shift_x");
+  list_.virial_weight = real("list_virial_weight");
+  list_.x_at_build = real("list_x_at_build");
+  list_.y_at_build = real("list_y_at_build");
+  list_.first = to32(integer("list_first"));
+  list_.second = to32(integer("list_second"));
+  list_.group_begin = to32(integer("list_group_begin"));
+  history_.x = real("history_x");
+  history_.y = real("history_y");
+  wall_.start_x = real("wall_start_x");
+  wall_.image_shift = real("wall_image_shift");
+  const std::vector<double>& scalars = real("scalars");
+  wall_.velocity = scalars.at(0);
+  wall_.displacement = scalars.at(1);
+  wall_mean_force_ = scalars.at(2);
+  shear_rate_ = scalars.at(3);
+  friction_ = scalars.at(4);
+  const std::vector<std::int64_t>& state = integer("state");
+  step_ = state.at(0);
+  wall_.protocol = static_cast<WallProtocol>(state.at(1));
+  frictional_ = state.at(2) != 0;
+  neighbor_builds_ = static_cast<std::size_t>(state.at(3));
+  p.mobile_begin = static_cast<std::size_t>(state.at(4));
+  p.mobile_end = static_cast<std::size_t>(state.at(5));
+  failure_.reset();
+}
+
+}  // namespace orowan::kernel

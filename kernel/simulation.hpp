@@ -1,0 +1,98 @@
+#pragma once
+// One DEM simulation of the bicrystal: the state and the time step.
+//
+// Phases: a simulation is started in one wall protocol (frozen, relaxation at mu_p = 0, or
+// shear at a rate and mu_p), which evaluates the initial forces without touching the
+// tangential history (LAMMPS `setup`), and is then advanced step by step. With mu_p = 0 the
+// frictionless law is used: no tangential history, no torques, no spin integration.
+
+#include <functional>
+#include <optional>
+
+#include "box.hpp"
+#include "checkpoint.hpp"
+#include "failure.hpp"
+#include "hertz_mindlin_tsuji.hpp"
+#include "hertz_tsuji.hpp"
+#include "neighbor_list.hpp"
+#include "observables.hpp"
+#include "pair_loop.hpp"
+#include "particles.hpp"
+#include "scene.hpp"
+#include "tangential_history.hpp"
+#include "top_wall.hpp"
+
+namespace orowan::kernel {
+
+class Simulation {
+ public:
+  using Recorder = std::function<void(const Observables&)>;
+
+  // A simulation of the bicrystal of `scene` (validated), at rest, not yet started.
+  explicit Simulation(const Scene& scene);
+  // A simulation of arbitrary particles in a box (tests): particles.mobile_* set by the caller.
+  Simulation(const Scene& scene, Particles particles, const Box& box);
+
+  void start_frozen(double friction = 0.0);
+  void start_relaxation();
+  void start_shear(const ShearSettings& settings);
+  // Uses the frictional law even at mu_p = 0 (to test that the fast path is equivalent).
+  void force_general_contact_law(bool general) { force_general_law_ = general; }
+
+  // Advances `steps` steps; every step whose phase step count is a multiple of
+  // `record_interval` (> 0) is a recording step and is handed to `recorder`. Stops early if
+  // the blow-up detector fires (see failure()).
+  void advance(long steps, long record_interval = 0, const Recorder& recorder = {});
+
+  const std::optional<Failure>& failure() const { return failure_; }
+  const Observables& last_observables() const { return observables_; }
+  const Particles& particles() const { return particles_; }
+  const Box& box() const { return box_; }
+  const Scene& scene() const { return scene_; }
+  const NeighborList& neighbor_list() const { return list_; }
+  const TangentialHistory& tangential_history() const { return history_; }
+  long step() const { return step_; }
+  double shear_rate() const { return shear_rate_; }
+  double friction() const { return friction_; }
+  bool uses_frictional_law() const { return frictional_; }
+  std::size_t neighbor_builds() const { return neighbor_builds_; }
+  HealthLimits& health_limits() { return health_limits_; }
+
+  // Touching neighbours of every particle (walls included), e.g. to picture the dislocation.
+  std::vector<int> contact_numbers() const;
+
+  Checkpoint checkpoint() const;
+  void restore(const Checkpoint& checkpoint);
+
+ private:
+  void start(WallProtocol protocol, double friction, double shear_rate);
+  void step_once(bool record);
+  double move_top_wall();
+  void rebuild_neighbor_list();
+  void compute_forces(bool update_history, bool record);
+  void finish_observables();
+  void check_health_at_record();
+
+  Scene scene_;
+  Box box_;
+  Particles particles_;
+  NeighborList list_;
+  TangentialHistory history_;
+  PairScratch scratch_;
+  PairSums sums_;
+  TopWall wall_;
+  double inverse_mass_ = 0.0;
+  double inverse_inertia_ = 0.0;
+  double shear_rate_ = 0.0;
+  double friction_ = 0.0;
+  double wall_mean_force_ = 0.0;  // relaxation: mean x force on the top wall particles [N]
+  bool frictional_ = false;
+  bool force_general_law_ = false;
+  long step_ = 0;
+  std::size_t neighbor_builds_ = 0;
+  Observables observables_;
+  std::optional<Failure> failure_;
+  HealthLimits health_limits_;
+};
+
+}  // namespace orowan::kernel
