@@ -56,6 +56,7 @@ add_subdirectory(kernel)
 add_subdirectory(engine)
 add_subdirectory(reduce)
 add_subdirectory(app)
+add_subdirectory(reference)   # the same scene written for LAMMPS (tests, bench)
 
 if(OROWAN_BUILD_TESTS)
   enable_testing()

@@ -1,1 +1,5 @@
-# placeholder
+# The `orowan` executable: one file per subcommand (app/*_command.cpp), registered in main.cpp.
+file(GLOB OROWAN_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(orowan ${OROWAN_APP_SOURCES})
+target_link_libraries(orowan PRIVATE orowan_engine orowan_reduce CLI11::CLI11)
+set_target_properties(orowan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

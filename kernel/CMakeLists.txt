@@ -6,3 +6,7 @@ add_library(orowan_kernel
   simulation.cpp)
 target_include_directories(orowan_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(orowan_kernel PUBLIC orowan_options spdlog::spdlog)
+# FP operations cannot trap here (no FP exceptions are enabled), which lets GCC if-convert the
+# branch-free contact laws into vector selects; without it the frictional pair loop stays
+# scalar ("tree could trap"). It changes no result: the same IEEE operations are performed.
+target_compile_options(orowan_kernel PRIVATE -fno-trapping-math)

@@ -11,12 +11,38 @@
 //   2. h += v_t dt,  v_t = v_ij - (v_ij.n) n - (d/2)(omega_i + omega_j) z x n;
 //   3. trial force F*_t = -k_t sqrt(xi) h - eta v_t (the same eta as the normal damping);
 //   4. Coulomb cap: if |F*_t| > mu_p |F_n| (|F_n| of the damped total force),
-//      F_t = mu_p |F_n| F*_t/|F*_t| and h = -(F_t + eta v_t)/(k_t sqrt(xi));
+//      F_t = mu_p |F_n| F*_t/|F*_t| and h = -(F_t + eta v_t)/(k_t sqrt(xi)); if h = 0 (a contact
+//      whose trial force is pure damping) F_t = 0 instead, as LAMMPS does;
 //   5. torque on both spheres -(d/2 - xi/2) (n x F_t).z.
 // Steps 1-2 are skipped in the first force evaluation of a run (LAMMPS `setup`), step 4's reset
 // is not. Off contact h = 0.
+//
+// In the plane, with the unit tangent t = z x n = (-n_y, n_x), all of this is scalar along t:
+//   v_t = w t with w = (v_i - v_j).t - (d/2)(omega_i + omega_j);
+//   step 1's projection of h onto the tangent line is (h.t) t, of magnitude |h.t|, so "project
+//   and rescale to |h|" is h <- sign(h.t) |h| t (0 if h.t = 0, LAMMPS' zero projected
+//   magnitude); the history is then along t, and stays so through steps 2 and 4;
+//   F*_t = F*_t t + F*_n n with F*_t = -k_t sqrt(xi) (h.t) - eta w and F*_n = -k_t sqrt(xi) (h.n);
+//   the torque is -(d/2 - xi/2) F_t (n x t = 1).
+// The law works with the components (h.t, h.n) and stores h as a vector again; this is the
+// LAMMPS vector algebra to rounding. After step 1 either h.n = 0 (rotated) or
+// |h.n| k_t sqrt(xi) <= 1e-10 mu_p |F_n| (not rotated), so |F*_t| = |F*_t . t| to rounding
+// wherever the cap matters (the squared normal part is < 1e-20 of the cap's square); the first
+// evaluation, without step 1, takes the full magnitude.
+//
+// Written branch-free (selects instead of ifs, `&` instead of `&&`; the caps of contacts that do
+// not slide are computed and discarded) so that the pair loop vectorises it, and in two stages
+// that the pair loop runs as two passes over all pairs, keeping what the first passes on in
+// columns (one array per quantity, indexed by pair):
+//   1. `contact`:    geometry, normal force and damping, tangential slip speed w;
+//   2. `tangential`: steps 1-5, the pair force and torque.
+// Why stages: each is a chain of at most three dependent square roots or divisions. As one loop
+// body the chain was ~150 cycles long, too long for the processor to overlap iterations, and
+// the loop ran 3x slower than its instruction count allows. `evaluate` runs both stages on one
+// pair (the same code and the same rounding).
 
 #include <cmath>
+#include <cstddef>
 
 #include "hertz_tsuji.hpp"
 
@@ -27,60 +53,110 @@ struct HertzMindlinTsuji {
   static constexpr bool needs_rotation = true;
   ContactConstants constants;
 
-  PairForce evaluate(const PairKinematics& k, double& history_x, double& history_y,
-                     bool update_history) const {
+  // Columns passed from stage 1 to stage 2.
+  enum Column : std::size_t {
+    touching,          // 1 in contact, 0 not
+    normal_x,          // n, unit normal from j to i
+    normal_y,
+    overlap,           // xi [m]
+    sqrt_overlap,      // sqrt(xi)
+    damping,           // eta [kg/s]
+    normal_force,      // F_n [N]
+    tangential_speed,  // w = v_t.t [m/s]
+    inverse_spring,    // 1 / (k_t sqrt(xi)) [m/N], inf off contact
+    column_count
+  };
+  using Columns = double* const*;
+
+  // Stage 1.
+  void contact(const PairKinematics& k, Columns column, std::size_t p) const {
     const ContactConstants& c = constants;
     const NormalContact n = hertz_tsuji_normal(c, k);
-    const double radius = 0.5 * c.diameter;
+    // Slip at the contact point (LAMMPS uses the full radii here).
+    const double spin = 0.5 * c.diameter * k.spin_sum;
+    column[touching][p] = n.touching ? 1.0 : 0.0;
+    column[normal_x][p] = n.nx;
+    column[normal_y][p] = n.ny;
+    column[overlap][p] = n.overlap;
+    column[sqrt_overlap][p] = n.sqrt_overlap;
+    column[damping][p] = n.damping;
+    column[normal_force][p] = n.force;
+    column[tangential_speed][p] = n.nx * k.dvy - n.ny * k.dvx - spin;
+    // For the history reset of stage 2; computed here, off the critical path of both stages.
+    column[inverse_spring][p] = 1.0 / (c.tangential_stiffness * n.sqrt_overlap);
+  }
 
-    // Relative tangential velocity at the contact point (LAMMPS uses the full radii here).
-    const double normal_velocity = k.dvx * n.nx + k.dvy * n.ny;
-    const double spin = radius * k.spin_sum;
-    const double tangential_vx = k.dvx - normal_velocity * n.nx + n.ny * spin;
-    const double tangential_vy = k.dvy - normal_velocity * n.ny - n.nx * spin;
+  // Stage 2: steps 1-2 (unless UpdateHistory is false: first evaluation of a run), 3, 4, 5.
+  template <bool UpdateHistory>
+  PairForce tangential(Columns column, std::size_t p, double& history_x,
+                       double& history_y) const {
+    const ContactConstants& c = constants;
+    const double nx = column[normal_x][p], ny = column[normal_y][p];
+    const double w = column[tangential_speed][p];
+    const double eta = column[damping][p];
+    const double force = column[normal_force][p];
+    const double spring = c.tangential_stiffness * column[sqrt_overlap][p];  // k_t sqrt(xi)
+    const double critical_force = c.friction * std::fabs(force);
 
-    const double critical_force = c.friction * std::fabs(n.force);
-    const double spring = c.tangential_stiffness * n.sqrt_overlap;  // k_t sqrt(xi) [N/m]
-
-    double hx = history_x;
-    double hy = history_y;
-    if (update_history) {
-      const double along_normal = hx * n.nx + hy * n.ny;
-      const bool rotate_frame = std::fabs(along_normal) * spring > 1e-10 * critical_force;
-      const double old_magnitude = std::sqrt(hx * hx + hy * hy);
-      const double px = hx - along_normal * n.nx;
-      const double py = hy - along_normal * n.ny;
-      const double projected_magnitude = std::sqrt(px * px + py * py);
-      const double scale =
-          projected_magnitude > 0.0 ? old_magnitude / projected_magnitude : 0.0;
-      hx = rotate_frame ? px * scale : hx;
-      hy = rotate_frame ? py * scale : hy;
-      hx += tangential_vx * c.time_step;
-      hy += tangential_vy * c.time_step;
+    // h in the contact frame: along t and along n.
+    const double hx = history_x, hy = history_y;
+    double along_t = nx * hy - ny * hx;
+    double along_n = nx * hx + ny * hy;
+    if constexpr (UpdateHistory) {
+      // 1. frame update: h <- sign(h.t) |h| t.
+      const bool rotate_frame = std::fabs(along_n) * spring > 1e-10 * critical_force;
+      const double magnitude = std::sqrt(hx * hx + hy * hy);
+      const double rotated = along_t != 0.0 ? std::copysign(magnitude, along_t) : 0.0;
+      along_t = rotate_frame ? rotated : along_t;
+      along_n = rotate_frame ? 0.0 : along_n;
+      // 2. increment by v_t dt.
+      along_t += w * c.time_step;
     }
 
-    double ftx = -spring * hx - n.damping * tangential_vx;
-    double fty = -spring * hy - n.damping * tangential_vy;
-    const double trial_magnitude = std::sqrt(ftx * ftx + fty * fty);
+    // 3. trial force.
+    double force_t = -spring * along_t - eta * w;
+    double force_n = -spring * along_n;
+    const double trial_magnitude =
+        UpdateHistory ? std::fabs(force_t) : std::sqrt(force_t * force_t + force_n * force_n);
+
+    // 4. Coulomb cap with history reset (F_t = 0 if there is no history).
     const bool sliding = trial_magnitude > critical_force;
-    const bool has_history = hx != 0.0 || hy != 0.0;
-    const double cap = critical_force / trial_magnitude;
-    const double slip_hx = -(cap * ftx + n.damping * tangential_vx) / spring;
-    const double slip_hy = -(cap * fty + n.damping * tangential_vy) / spring;
-    hx = sliding && has_history ? slip_hx : hx;
-    hy = sliding && has_history ? slip_hy : hy;
-    const double force_scale = sliding ? (has_history ? cap : 0.0) : 1.0;
-    ftx *= force_scale;
-    fty *= force_scale;
+    const bool has_history = std::fabs(along_t) + std::fabs(along_n) != 0.0;  // h != 0
+    const double scale = critical_force / trial_magnitude;
+    const double slip_t = -(scale * force_t + eta * w) * column[inverse_spring][p];
+    const double slip_n = scale * along_n;
+    along_t = sliding & has_history ? slip_t : along_t;
+    along_n = sliding & has_history ? slip_n : along_n;
+    const double force_scale = sliding ? (has_history ? scale : 0.0) : 1.0;
+    force_t *= force_scale;
+    force_n *= force_scale;
 
-    history_x = n.touching ? hx : 0.0;
-    history_y = n.touching ? hy : 0.0;
-    ftx = n.touching ? ftx : 0.0;
-    fty = n.touching ? fty : 0.0;
+    // Off contact: no force, history zeroed.
+    const bool in_contact = column[touching][p] != 0.0;
+    along_t = in_contact ? along_t : 0.0;
+    along_n = in_contact ? along_n : 0.0;
+    force_t = in_contact ? force_t : 0.0;
+    force_n = in_contact ? force_n : 0.0;
+    history_x = nx * along_n - ny * along_t;
+    history_y = ny * along_n + nx * along_t;
 
-    const double lever_arm = radius - 0.5 * n.overlap;
-    const double torque = -lever_arm * (n.nx * fty - n.ny * ftx);
-    return {n.nx * n.force + ftx, n.ny * n.force + fty, torque, n.overlap};
+    // 5. torque on both spheres, lever arm d/2 - xi/2 (LAMMPS).
+    const double xi = column[overlap][p];
+    const double lever_arm = 0.5 * c.diameter - 0.5 * xi;
+    const double normal_total = force + force_n;
+    return {nx * normal_total - ny * force_t, ny * normal_total + nx * force_t,
+            -lever_arm * force_t, xi};
+  }
+
+  // The whole law for one pair: both stages in a row.
+  PairForce evaluate(const PairKinematics& k, double& history_x, double& history_y,
+                     bool update_history) const {
+    double values[column_count];
+    double* column[column_count];
+    for (std::size_t f = 0; f < column_count; ++f) column[f] = &values[f];
+    contact(k, column, 0);
+    return update_history ? tangential<true>(column, 0, history_x, history_y)
+                          : tangential<false>(column, 0, history_x, history_y);
   }
 };
 

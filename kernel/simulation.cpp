@@ -159,9 +159,13 @@ void Simulation::rebuild_neighbor_list() {
     }
   }
   if (frictional_ && !history_.x.empty()) {
-    NeighborList old_list = list_;
+    // The list the history is aligned with becomes previous_list_; the new list is built in the
+    // buffers of the one before (no allocation, no copy).
+    std::swap(list_, previous_list_);
+    list_.cutoff = previous_list_.cutoff;
+    list_.skin = previous_list_.skin;
     list_.build(particles_, box_);
-    history_.carry_over(old_list, list_);
+    history_.carry_over(previous_list_, list_);
   } else {
     list_.build(particles_, box_);
   }
@@ -169,8 +173,9 @@ void Simulation::rebuild_neighbor_list() {
 }
 
 void Simulation::compute_forces(bool update_history, bool record) {
-  const ContactConstants constants =
+  ContactConstants constants =
       make_contact_constants(scene_.material, scene_.restitution, friction_, scene_.time_step);
+  if (damping_disabled_) constants.damping_prefactor = 0.0;
   if (frictional_) {
     const HertzMindlinTsuji law{constants};
     if (record) {
@@ -250,7 +255,7 @@ std::vector<int> Simulation::contact_numbers() const {
   std::vector<int> count(particles_.size(), 0);
   const double d2 = scene_.material.diameter * scene_.material.diameter;
   for (std::size_t p = 0; p < list_.size(); ++p) {
-    const std::int32_t i = list_.first[p], j = list_.second[p];
+    const std::int64_t i = list_.first[p], j = list_.second[p];
     const double dx = particles_.x[i] - particles_.x[j] - list_.shift_x[p];
     const double dy = particles_.y[i] - particles_.y[j];
     if (dx * dx + dy * dy < d2) {
@@ -285,8 +290,8 @@ Checkpoint Simulation::checkpoint() const {
   const auto to64 = [](const std::vector<std::int32_t>& v) {
     return std::vector<std::int64_t>(v.begin(), v.end());
   };
-  c.integers = {{"list_first", to64(list_.first)},
-                {"list_second", to64(list_.second)},
+  c.integers = {{"list_first", list_.first},
+                {"list_second", list_.second},
                 {"list_group_begin", to64(list_.group_begin)},
                 {"state",
                  {step_, static_cast<std::int64_t>(wall_.protocol), frictional_ ? 1 : 0,
@@ -325,9 +330,10 @@ void Simulation::restore(const Checkpoint& c) {
   list_.virial_weight = real("list_virial_weight");
   list_.x_at_build = real("list_x_at_build");
   list_.y_at_build = real("list_y_at_build");
-  list_.first = to32(integer("list_first"));
-  list_.second = to32(integer("list_second"));
+  list_.first = integer("list_first");
+  list_.second = integer("list_second");
   list_.group_begin = to32(integer("list_group_begin"));
+  list_.index_second_members(p.size());
   history_.x = real("history_x");
   history_.y = real("history_y");
   wall_.start_x = real("wall_start_x");

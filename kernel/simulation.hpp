@@ -38,6 +38,9 @@ class Simulation {
   void start_shear(const ShearSettings& settings);
   // Uses the frictional law even at mu_p = 0 (to test that the fast path is equivalent).
   void force_general_contact_law(bool general) { force_general_law_ = general; }
+  // Switches the Tsuji damping off (eta = 0), for tests of energy conservation: kappa(e) has no
+  // root in (0, 1] (kappa(1) = 3e-4).
+  void disable_damping(bool disabled) { damping_disabled_ = disabled; }
 
   // Advances `steps` steps; every step whose phase step count is a multiple of
   // `record_interval` (> 0) is a recording step and is handed to `recorder`. Stops early if
@@ -77,6 +80,7 @@ class Simulation {
   Box box_;
   Particles particles_;
   NeighborList list_;
+  NeighborList previous_list_;  // buffers of the list before the last rebuild (friction only)
   TangentialHistory history_;
   PairScratch scratch_;
   PairSums sums_;
@@ -88,6 +92,7 @@ class Simulation {
   double wall_mean_force_ = 0.0;  // relaxation: mean x force on the top wall particles [N]
   bool frictional_ = false;
   bool force_general_law_ = false;
+  bool damping_disabled_ = false;
   long step_ = 0;
   std::size_t neighbor_builds_ = 0;
   Observables observables_;

@@ -7,6 +7,8 @@
 // reverse view is its negative (antisymmetry is structural: there is one record per pair).
 // Frictionless runs allocate none of it.
 
+#include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include "neighbor_list.hpp"
@@ -22,14 +24,22 @@ struct TangentialHistory {
   }
 
   // Re-indexes the history from `old_list` onto `new_list`; pairs new to the list start at 0.
+  // Both lists group the pairs by i with j increasing, so each group is merged in one pass.
   void carry_over(const NeighborList& old_list, const NeighborList& new_list) {
     std::vector<double> new_x(new_list.size(), 0.0), new_y(new_list.size(), 0.0);
-    for (std::size_t p = 0; p < old_list.size(); ++p) {
-      if (x[p] == 0.0 && y[p] == 0.0) continue;
-      const std::int64_t q = new_list.find(old_list.first[p], old_list.second[p]);
-      if (q >= 0) {
-        new_x[q] = x[p];
-        new_y[q] = y[p];
+    const std::size_t groups =
+        std::min(old_list.group_begin.size(), new_list.group_begin.size()) - 1;
+    for (std::size_t i = 0; i < groups; ++i) {
+      std::int32_t q = new_list.group_begin[i];
+      const std::int32_t q_end = new_list.group_begin[i + 1];
+      for (std::int32_t p = old_list.group_begin[i]; p < old_list.group_begin[i + 1]; ++p) {
+        const std::int64_t j = old_list.second[p];
+        while (q < q_end && new_list.second[q] < j) ++q;
+        if (q == q_end) break;
+        if (new_list.second[q] == j) {
+          new_x[q] = x[p];
+          new_y[q] = y[p];
+        }
       }
     }
     x.swap(new_x);

@@ -1,0 +1,35 @@
+// orowan: a campaign engine for DEM simulations of a sheared 2D granular crystal holding one
+// edge dislocation. See README.md; `orowan --help` lists the subcommands.
+
+#include <cstdlib>
+#include <exception>
+
+#include <spdlog/cfg/env.h>
+#include <spdlog/spdlog.h>
+
+#include "app/commands.hpp"
+
+int main(int argc, char** argv) {
+  spdlog::cfg::load_env_levels();  // SPDLOG_LEVEL=debug etc.
+  CLI::App app{
+      "orowan: steady shear of a 2D granular crystal with one edge dislocation.\n"
+      "A serial Hertz-Mindlin DEM kernel equivalent to LAMMPS pair_style granular, farmed\n"
+      "over MPI into one parallel HDF5 store, and the reduction to the study's figures."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", OROWAN_VERSION);
+  int exit_code = orowan::app::done;
+  orowan::app::add_simulate_command(app, exit_code);
+  orowan::app::add_plan_command(app, exit_code);
+  orowan::app::add_run_command(app, exit_code);
+  orowan::app::add_status_command(app, exit_code);
+  orowan::app::add_reduce_command(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error) == 0 ? 0 : orowan::app::bad_input;
+  } catch (const std::exception& error) {
+    spdlog::error("{}", error.what());
+    return orowan::app::internal_error;
+  }
+  return exit_code;
+}

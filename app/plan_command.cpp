@@ -1,0 +1,253 @@
+// `orowan plan CAMPAIGN`: what a campaign will run and what it costs, before any MPI work.
+// Prints the run counts, particle-steps, the estimated core-hours (engine/campaign/
+// cost_model.hpp), the longest run, the launch line for this machine and, with --walltime,
+// the batch-job shape for a cluster (engine/campaign/job_shape.hpp). `--calibrate` times the
+// kernel here and prints the speeds the cost model should hold.
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "app/commands.hpp"
+#include "engine/campaign/campaign.hpp"
+#include "engine/campaign/cost_model.hpp"
+#include "engine/campaign/job_shape.hpp"
+#include "engine/campaign/kernel_speed_calibration.hpp"
+#include "engine/campaign/run_plan.hpp"
+#include "engine/campaign/schedule_estimate.hpp"
+
+namespace orowan::app {
+namespace {
+
+struct PlanOptions {
+  std::string campaign_path;
+  int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  std::optional<double> walltime_hours;
+  double stop_margin_seconds = 300.0;
+  std::optional<double> speed_frictionless;
+  std::optional<double> speed_frictional;
+  bool calibrate = false;
+  bool list_runs = false;
+};
+
+std::string duration(double seconds) {
+  if (seconds < 120.0) return fmt::format("{:.1f} s", seconds);
+  if (seconds < 2.0 * 3600.0) return fmt::format("{:.1f} min", seconds / 60.0);
+  if (seconds < 3.0 * 86400.0) return fmt::format("{:.1f} h", seconds / 3600.0);
+  return fmt::format("{:.1f} days", seconds / 86400.0);
+}
+
+std::string describe(const engine::PlannedRun& run) {
+  const kernel::Scene& s = run.scene;
+  std::string text = fmt::format("{} ({},{}) alpha {} e {}",
+                                 run.kind == engine::RunKind::relaxation ? "relaxation" : "shear",
+                                 s.shape.cells_x, s.shape.rows, s.shape.alpha, s.restitution);
+  if (run.kind == engine::RunKind::shear) {
+    text += fmt::format(" shear_rate {} mu_p {}", run.shear.shear_rate, run.shear.friction);
+  }
+  return text;
+}
+
+void print_runs(const engine::RunPlan& plan) {
+  fmt::print("{:>5} {:16} {:>10} {:>4} {:>4} {:>6} {:>4} {:>10} {:>7} {:>9} {:>10}\n", "index",
+             "id", "kind", "N_x", "N_y", "alpha", "e", "shear_rate", "mu_p", "steps",
+             "core-s");
+  for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+    const engine::PlannedRun& run = plan.runs[i];
+    const bool shear = run.kind == engine::RunKind::shear;
+    fmt::print("{:>5} {:16} {:>10} {:>4} {:>4} {:>6} {:>4} {:>10} {:>7} {:>9} {:>10.4g}\n", i,
+               run.id, shear ? "shear" : "relaxation", run.scene.shape.cells_x,
+               run.scene.shape.rows, run.scene.shape.alpha, run.scene.restitution,
+               shear ? fmt::format("{}", run.shear.shear_rate) : "-",
+               shear ? fmt::format("{}", run.shear.friction) : "-", run.steps,
+               run.estimated_cost);
+  }
+  fmt::print("\n");
+}
+
+void print_by_size(const engine::RunPlan& plan) {
+  struct SizeTotal {
+    std::size_t particles = 0, runs = 0;
+    double core_seconds = 0.0;
+  };
+  std::map<std::pair<int, int>, SizeTotal> sizes;
+  for (const engine::PlannedRun& run : plan.runs) {
+    SizeTotal& total = sizes[{run.scene.shape.cells_x, run.scene.shape.rows}];
+    total.particles = engine::particle_count(run.scene.shape, run.scene.material);
+    ++total.runs;
+    total.core_seconds += run.estimated_cost;
+  }
+  const char* label = "by size:";
+  for (const auto& [size, total] : sizes) {
+    fmt::print("{:17}({},{}) {} particles: {} runs, {:.4g} core-hours\n", label, size.first,
+               size.second, total.particles, total.runs, total.core_seconds / 3600.0);
+    label = "";
+  }
+}
+
+void print_cluster(const PlanOptions& options, const engine::RunPlan& plan,
+                   const engine::Campaign& campaign) {
+  const engine::JobShape shape = engine::suggest_job_shape(
+      plan, options.cores, *options.walltime_hours * 3600.0, options.stop_margin_seconds);
+  fmt::print("\ncluster jobs of {} cores and {} h ({} s of each kept for checkpoint-and-exit):\n",
+             shape.cores, *options.walltime_hours, shape.stop_margin);
+  fmt::print("  ranks per job:  {} (mpirun -np {} on {} allocated cores; rank 0 idles)\n",
+             shape.ranks, shape.ranks, shape.cores);
+  fmt::print("  campaign:       {} of computing = {} job{} ({} requeue{})\n",
+             duration(shape.schedule.makespan), shape.jobs, shape.jobs == 1 ? "" : "s",
+             shape.requeues, shape.requeues == 1 ? "" : "s");
+  fmt::print("  core-hours:     {:.4g} computing, {:.4g} allocated ({:.0f}% busy)\n",
+             shape.compute_core_hours, shape.allocated_core_hours,
+             100.0 * shape.compute_core_hours / shape.allocated_core_hours);
+  const engine::PlannedRun& longest = plan.runs[shape.schedule.longest_run];
+  const double checkpoint_seconds =
+      longest.estimated_cost * static_cast<double>(campaign.protocol.checkpoint_interval) /
+      static_cast<double>(longest.steps);
+  fmt::print(
+      "  checkpoints:    every {} steps = {} of the longest run (what a crash can lose; the "
+      "time-limit signal loses nothing)\n",
+      campaign.protocol.checkpoint_interval, duration(checkpoint_seconds));
+  if (shape.schedule.efficiency() < 0.8) {
+    const double useful_cores = shape.schedule.busy_core_seconds / shape.schedule.critical_path;
+    fmt::print(
+        "  note:           the workers are busy only {:.0f}% of the time: beyond about {:.0f} "
+        "cores the longest relaxation + shear chain ({}) bounds the wall time\n",
+        100.0 * shape.schedule.efficiency(), std::ceil(useful_cores),
+        duration(shape.schedule.critical_path));
+  }
+}
+
+void print_plan(const PlanOptions& options, const engine::Campaign& campaign,
+                const engine::RunPlan& plan, const engine::KernelSpeed& speed) {
+  double relaxation_particle_steps = 0.0, shear_particle_steps = 0.0, core_seconds = 0.0;
+  for (const engine::PlannedRun& run : plan.runs) {
+    (run.kind == engine::RunKind::relaxation ? relaxation_particle_steps
+                                             : shear_particle_steps) += engine::particle_steps(run);
+    core_seconds += run.estimated_cost;
+  }
+  fmt::print("campaign '{}' from {} (store {})\n", campaign.name, campaign.source_path,
+             campaign.store);
+  fmt::print("runs:            {} = {} relaxations + {} shear runs\n", plan.runs.size(),
+             plan.relaxation_count, plan.shear_count());
+  fmt::print("particle-steps:  {:.3g} (relaxations {:.3g}, shear runs {:.3g})\n",
+             relaxation_particle_steps + shear_particle_steps, relaxation_particle_steps,
+             shear_particle_steps);
+  fmt::print("estimated cost:  {:.4g} core-hours = {} on one core\n", core_seconds / 3600.0,
+             duration(core_seconds));
+  fmt::print("  (kernel speed per core: {:.3g} particle-steps/s frictionless, {:.3g} with "
+             "friction; engine/campaign/cost_model.hpp)\n",
+             speed.frictionless, speed.frictional);
+  print_by_size(plan);
+
+  const engine::ScheduleEstimate schedule = engine::estimate_schedule(plan, options.cores);
+  const engine::PlannedRun& longest = plan.runs[schedule.longest_run];
+  fmt::print("longest run:     {} = {} ({:.3g} particle-steps)\n", describe(longest),
+             duration(longest.estimated_cost), engine::particle_steps(longest));
+  fmt::print("longest chain:   {} (a relaxation and its longest shear run: no core count is "
+             "faster)\n",
+             duration(schedule.critical_path));
+
+  fmt::print("\nlaunch on {} core{}:  mpirun -np {} orowan run {}\n", options.cores,
+             options.cores == 1 ? "" : "s", options.cores + 1, campaign.source_path);
+  fmt::print(
+      "  rank 0 is the master and idles between polls (< 2% of a core), so {} ranks on {} "
+      "cores keep every core computing ({} workers)\n",
+      options.cores + 1, options.cores, options.cores);
+  fmt::print("  estimated wall time: {} ({:.0f}% of the workers' time busy)\n",
+             duration(schedule.makespan), 100.0 * schedule.efficiency());
+
+  if (options.walltime_hours) print_cluster(options, plan, campaign);
+}
+
+engine::KernelSpeed kernel_speed(const PlanOptions& options) {
+  engine::KernelSpeed speed = engine::calibrated_kernel_speed;
+  if (options.calibrate) {
+    spdlog::info("timing the kernel on the (100,40) crystal (about 10 s)");
+    speed = engine::measure_kernel_speed();
+    fmt::print(
+        "measured kernel speed on this machine (one core): {:.3g} particle-steps/s "
+        "frictionless, {:.3g} with friction\n"
+        "  cost_model.hpp holds {:.3g} and {:.3g}; to adopt the new values set\n"
+        "  calibrated_kernel_speed{{.frictionless = {:.2g}, .frictional = {:.2g}}}\n\n",
+        speed.frictionless, speed.frictional, engine::calibrated_kernel_speed.frictionless,
+        engine::calibrated_kernel_speed.frictional, speed.frictionless, speed.frictional);
+  }
+  if (options.speed_frictionless) speed.frictionless = *options.speed_frictionless;
+  if (options.speed_frictional) speed.frictional = *options.speed_frictional;
+  return speed;
+}
+
+int plan(const PlanOptions& options) {
+  if (options.walltime_hours && *options.walltime_hours * 3600.0 <= options.stop_margin_seconds) {
+    spdlog::error("--walltime {} h: must be longer than --stop-margin {} s",
+                  *options.walltime_hours, options.stop_margin_seconds);
+    return bad_input;
+  }
+  if (options.campaign_path.empty() && !options.calibrate) {
+    spdlog::error("CAMPAIGN: missing: expected a campaign file (or --calibrate alone)");
+    return bad_input;
+  }
+  const engine::KernelSpeed speed = kernel_speed(options);
+  if (options.campaign_path.empty()) return done;
+
+  const engine::Campaign campaign = engine::load_campaign(options.campaign_path);
+  engine::RunPlan plan = engine::plan_runs(campaign);
+  for (engine::PlannedRun& run : plan.runs) {
+    run.estimated_cost = engine::estimated_core_seconds(run, speed);
+  }
+  if (options.list_runs) print_runs(plan);
+  print_plan(options, campaign, plan, speed);
+  return done;
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<PlanOptions>();
+  CLI::App* command = app.add_subcommand(
+      "plan", "The runs of a campaign and what they cost, and how to launch it.");
+  command->add_option("campaign", options->campaign_path, "campaign file (YAML, campaigns/)")
+      ->check(CLI::ExistingFile);
+  command->add_option("--cores,-c", options->cores,
+                      "cores to compute on (one worker each; the master idles)")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  command
+      ->add_option("--walltime", options->walltime_hours,
+                   "time limit of one batch job [hours]: prints the cluster job shape")
+      ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--stop-margin", options->stop_margin_seconds,
+                   "seconds before the time limit at which the job checkpoints and exits "
+                   "(sbatch --signal=B:USR1@SECONDS)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  command
+      ->add_option("--speed-frictionless", options->speed_frictionless,
+                   "kernel speed to assume, particle-steps/s per core at mu_p = 0")
+      ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--speed-frictional", options->speed_frictional,
+                   "kernel speed to assume, particle-steps/s per core at mu_p > 0")
+      ->check(CLI::PositiveNumber);
+  command->add_flag("--calibrate", options->calibrate,
+                    "time the kernel on this machine first and estimate with that speed");
+  command->add_flag("--runs", options->list_runs, "list every planned run");
+  command->callback([options, &exit_code] {
+    try {
+      exit_code = plan(*options);
+    } catch (const engine::CampaignError& error) {
+      spdlog::error("{}", error.what());
+      exit_code = bad_input;
+    }
+  });
+}
+
+}  // namespace orowan::app

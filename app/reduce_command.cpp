@@ -1,0 +1,122 @@
+// `orowan reduce STORE`: steady values, fits and figures of a campaign's store (reduce/,
+// docs/reduce.md). The store is opened serially, after the campaign.
+
+#include <filesystem>
+#include <memory>
+#include <iostream>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <spdlog/spdlog.h>
+
+#include "app/commands.hpp"
+#include "engine/campaign/campaign.hpp"
+#include "engine/hdf5/error.hpp"
+#include "reduce/figure_script.hpp"
+#include "reduce/reduction.hpp"
+#include "reduce/reduction_report.hpp"
+
+namespace orowan::app {
+
+namespace {
+
+struct ReduceArguments {
+  std::string store;
+  double window = 0.2;
+  double regime_threshold = 0.5;
+  std::string csv;
+  std::string figures;
+  bool no_figures = false;
+  std::vector<int> plateau_size;
+  std::optional<double> plateau_restitution;
+};
+
+// <dir>/<stem><suffix> beside the store: campaigns/demo.h5 -> campaigns/demo.reduced.csv.
+std::string beside_store(const std::string& store, const std::string& suffix) {
+  const std::filesystem::path path(store);
+  return (path.parent_path() / (path.stem().string() + suffix)).string();
+}
+
+int reduce(const ReduceArguments& arguments) {
+  reduce::ReductionOptions options;
+  options.settings.window_fraction = arguments.window;
+  options.settings.regime_threshold = arguments.regime_threshold;
+  if (arguments.plateau_size.size() == 2) {
+    options.plateau.cells_x = arguments.plateau_size[0];
+    options.plateau.rows = arguments.plateau_size[1];
+  }
+  options.plateau.restitution = arguments.plateau_restitution;
+
+  reduce::Reduction reduction;
+  try {
+    reduction = reduce::reduce_store(arguments.store, options);
+  } catch (const hdf5::Error& error) {
+    spdlog::error("{}: cannot read the store: {}", arguments.store, error.what());
+    return bad_input;
+  } catch (const engine::CampaignError& error) {
+    spdlog::error("{}: the campaign stored in it is invalid: {}", arguments.store, error.what());
+    return bad_input;
+  } catch (const std::runtime_error& error) {
+    spdlog::error("{}", error.what());
+    return bad_input;
+  }
+  std::cout << reduce::format_report(reduction) << std::flush;
+
+  reduce::write_reduction(arguments.store, reduction);
+  const std::string csv = arguments.csv.empty() ? beside_store(arguments.store, ".reduced.csv")
+                                                : arguments.csv;
+  reduce::write_csv(csv, reduction.runs);
+  spdlog::info("reduced table: {}:/results/reduced and {}", arguments.store, csv);
+
+  if (arguments.no_figures) return done;
+  const std::string figures =
+      arguments.figures.empty() ? beside_store(arguments.store, "_figures") : arguments.figures;
+  try {
+    const reduce::FigureTools tools = reduce::find_figure_tools();
+    std::filesystem::create_directories(figures);
+    reduce::make_figures(tools, arguments.store, figures);
+  } catch (const std::exception& error) {
+    spdlog::error("{}", error.what());
+    return internal_error;
+  }
+  spdlog::info("figures: {}/", figures);
+  return done;
+}
+
+}  // namespace
+
+void add_reduce_command(CLI::App& app, int& exit_code) {
+  auto arguments = std::make_shared<ReduceArguments>();
+  CLI::App* command = app.add_subcommand(
+      "reduce",
+      "Steady values with block-averaged errors, mu_b, I, v_d/v_s and N(6-Z) alpha^{3/2} of "
+      "every done shear run, the plateau and empirical fits, the collapse quality of v_d/v_s "
+      "and I, written to STORE:/results/reduced and a CSV file, and the study's figures");
+  command->add_option("store", arguments->store, "HDF5 store of a campaign")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("--window", arguments->window,
+                      "final fraction of each recorded series averaged for steady values")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-9, 1.0));
+  command->add_option("--regime-threshold", arguments->regime_threshold,
+                      "single-dislocation regime: N(6-Z) alpha^{3/2} <= this")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command->add_option("--csv", arguments->csv,
+                      "CSV file of the reduced table [default: STORE's name + .reduced.csv]");
+  command->add_option("--figures", arguments->figures,
+                      "directory of the figures (PNG and PDF) [default: STORE's name + _figures]");
+  command->add_flag("--no-figures", arguments->no_figures, "skip the figures");
+  command->add_option("--plateau-size", arguments->plateau_size,
+                      "plateau fit only over this size, e.g. --plateau-size 400 40")
+      ->expected(2);
+  command->add_option("--plateau-restitution", arguments->plateau_restitution,
+                      "plateau fit only over this nominal e")
+      ->check(CLI::Range(0.0, 1.0));
+  command->callback([arguments, &exit_code] { exit_code = reduce(*arguments); });
+}
+
+}  // namespace orowan::app

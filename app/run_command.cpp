@@ -1,0 +1,81 @@
+// `orowan run CAMPAIGN`: the campaign over MPI into its store (engine/farm/campaign_runner.hpp).
+//
+//   mpirun -np C+1 orowan run campaigns/demo.yaml    C workers + an idle master on C cores
+//   orowan run campaigns/tiny.yaml                    without mpirun: the same, serially
+//
+// Exit codes (commands.hpp): 0 complete (failed runs are marked failed in the store), 2 bad
+// campaign or a store of another campaign, 3 interrupted by SIGTERM/SIGINT/SIGUSR1 after every
+// running run was checkpointed (run the same command again to resume), 4 the store is in use.
+
+#include <mpi.h>
+#include <spdlog/spdlog.h>
+
+#include <memory>
+
+#include "app/commands.hpp"
+#include "engine/campaign/campaign.hpp"
+#include "engine/farm/campaign_runner.hpp"
+#include "engine/mpi/environment.hpp"
+#include "engine/store/lock_file.hpp"
+#include "engine/store/store.hpp"
+
+namespace orowan::app {
+namespace {
+
+int run(const engine::CampaignRunOptions& options) {
+  const orowan::mpi::Environment mpi_environment;
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  // The master (rank 0) tells the campaign's story; workers speak only of problems.
+  spdlog::set_pattern(fmt::format("[%H:%M:%S.%e] [rank {}] [%^%l%$] %v", rank));
+  if (rank != 0 && spdlog::get_level() < spdlog::level::warn) {
+    spdlog::set_level(spdlog::level::warn);
+  }
+  const auto report = [&](const std::exception& error) {
+    if (rank == 0) spdlog::error("{}", error.what());
+  };
+  try {
+    const engine::CampaignRunResult result = engine::run_campaign(options, MPI_COMM_WORLD);
+    return result == engine::CampaignRunResult::complete ? done : interrupted;
+  } catch (const engine::CampaignError& error) {
+    report(error);
+    return bad_input;
+  } catch (const engine::ForeignStore& error) {
+    report(error);
+    return bad_input;
+  } catch (const engine::StoreError& error) {
+    report(error);
+    return bad_input;
+  } catch (const engine::StoreBusy& error) {
+    report(error);
+    return store_busy;
+  } catch (const std::exception& error) {
+    // Possibly on one rank only: the others may wait for it forever, so stop them all.
+    spdlog::error("internal error: {}", error.what());
+    if (ranks > 1) MPI_Abort(MPI_COMM_WORLD, internal_error);
+    return internal_error;
+  }
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<engine::CampaignRunOptions>();
+  CLI::App* command = app.add_subcommand(
+      "run",
+      "Run a campaign into its HDF5 store (under mpirun: rank 0 schedules, the others compute; "
+      "-np C+1 keeps C cores busy). Running it again resumes; exit code 3 = interrupted, run "
+      "again to resume");
+  command->add_option("campaign", options->campaign_path, "campaign YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("--store", options->store_path,
+                      "store file to use instead of the campaign's `store`");
+  command->add_flag("--allow-unstable-time-step", options->allow_unstable_time_step,
+                    "accept a time step above the stability bound (the blow-up detector still "
+                    "watches every run and marks a run that blows up as failed)");
+  command->callback([options, &exit_code] { exit_code = run(*options); });
+}
+
+}  // namespace orowan::app

@@ -1,0 +1,204 @@
+// `orowan simulate`: one relaxation and one shear run of the bicrystal, without MPI or a
+// campaign. Prints the steady stress ratio and writes the recorded series to an HDF5 file:
+//   /series/<observable>   1-D float64, one entry per record (observables.hpp names)
+//   /final/<field>         x, y, vx, vy, omega, contacts of the final configuration
+//   attributes of /        the parameters (N_x, N_y, alpha, e, mu_p, shear_rate, dt, steps)
+
+#include <chrono>
+#include <vector>
+
+#include <spdlog/spdlog.h>
+
+#include "app/commands.hpp"
+#include "engine/hdf5/dataset.hpp"
+#include "engine/hdf5/file.hpp"
+#include "kernel/observables.hpp"
+#include "kernel/simulation.hpp"
+#include "reduce/steady_value.hpp"
+
+namespace orowan::app {
+namespace {
+
+struct SimulateOptions {
+  kernel::Scene scene;
+  kernel::ShearSettings shear;
+  long relaxation_steps = 100000;
+  long shear_steps = 100000;
+  long record_interval = 100;
+  double steady_fraction = 0.2;
+  bool allow_unstable_time_step = false;
+  std::string output = "simulate.h5";
+};
+
+// Series of every recorded field, in recording order.
+struct RecordedSeries {
+  std::vector<std::pair<const char*, std::vector<double>>> columns;
+
+  void append(const kernel::Observables& o) {
+    const double values[] = {static_cast<double>(o.step), o.strain, o.sigma_xx, o.sigma_yy,
+                             o.sigma_xy, o.sigma_yx, o.coordination, o.coordination_deficit,
+                             o.kinetic_energy, o.elastic_energy, o.wall_force_x, o.wall_force_y,
+                             o.wall_displacement};
+    static constexpr const char* names[] = {
+        "step",         "strain",         "sigma_xx",       "sigma_yy",     "sigma_xy",
+        "sigma_yx",     "coordination",   "coordination_deficit",           "kinetic_energy",
+        "elastic_energy", "wall_force_x", "wall_force_y",   "wall_displacement"};
+    if (columns.empty()) {
+      for (const char* name : names) columns.emplace_back(name, std::vector<double>{});
+    }
+    for (std::size_t c = 0; c < columns.size(); ++c) columns[c].second.push_back(values[c]);
+  }
+  const std::vector<double>& operator[](std::string_view name) const {
+    for (const auto& [column, values] : columns) {
+      if (name == column) return values;
+    }
+    throw std::out_of_range(std::string(name));
+  }
+};
+
+void write_output(const SimulateOptions& options, const kernel::Simulation& simulation,
+                  const RecordedSeries& series) {
+  const hdf5::File file = hdf5::File::create(options.output, hdf5::serial_file_access());
+  const kernel::Scene& scene = options.scene;
+  hdf5::write_attribute(file, "N_x", std::int64_t{scene.shape.cells_x});
+  hdf5::write_attribute(file, "N_y", std::int64_t{scene.shape.rows});
+  hdf5::write_attribute(file, "alpha", scene.shape.alpha);
+  hdf5::write_attribute(file, "restitution", scene.restitution);
+  hdf5::write_attribute(file, "friction", options.shear.friction);
+  hdf5::write_attribute(file, "shear_rate", options.shear.shear_rate);
+  hdf5::write_attribute(file, "time_step", scene.time_step);
+  hdf5::write_attribute(file, "relaxation_steps", std::int64_t{options.relaxation_steps});
+  hdf5::write_attribute(file, "shear_steps", std::int64_t{options.shear_steps});
+  hdf5::write_attribute(file, "record_interval", std::int64_t{options.record_interval});
+  const hdf5::Group series_group = hdf5::Group::create(file, "series");
+  for (const auto& [name, values] : series.columns) {
+    hdf5::write_vector<double>(series_group, name, values);
+  }
+  const hdf5::Group final_group = hdf5::Group::create(file, "final");
+  const kernel::Particles& p = simulation.particles();
+  hdf5::write_vector<double>(final_group, "x", p.x);
+  hdf5::write_vector<double>(final_group, "y", p.y);
+  hdf5::write_vector<double>(final_group, "vx", p.vx);
+  hdf5::write_vector<double>(final_group, "vy", p.vy);
+  hdf5::write_vector<double>(final_group, "omega", p.omega);
+  const std::vector<int> contacts = simulation.contact_numbers();
+  hdf5::write_vector<std::int32_t>(final_group, "contacts",
+                                   std::vector<std::int32_t>(contacts.begin(), contacts.end()));
+}
+
+int simulate(const SimulateOptions& options) {
+  kernel::validate(options.scene, options.allow_unstable_time_step);
+  kernel::validate(options.shear);
+  kernel::validate_step_count("relaxation_steps", options.relaxation_steps);
+  kernel::validate_step_count("shear_steps", options.shear_steps);
+  const auto clock_start = std::chrono::steady_clock::now();
+
+  kernel::Simulation simulation(options.scene);
+  spdlog::info("relaxing ({}, {}), alpha {}, e {}: {} particles, {} steps",
+               options.scene.shape.cells_x, options.scene.shape.rows, options.scene.shape.alpha,
+               options.scene.restitution, simulation.particles().size(),
+               options.relaxation_steps);
+  simulation.start_relaxation();
+  simulation.advance(options.relaxation_steps);
+  if (simulation.failure()) {
+    spdlog::error("relaxation failed at step {}: {}", simulation.failure()->step,
+                  simulation.failure()->reason);
+    return internal_error;
+  }
+  spdlog::info("shearing at rate {} /s with mu_p = {}: {} steps", options.shear.shear_rate,
+               options.shear.friction, options.shear_steps);
+  simulation.start_shear(options.shear);
+  RecordedSeries series;
+  simulation.advance(options.shear_steps, options.record_interval,
+                     [&](const kernel::Observables& o) { series.append(o); });
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+  write_output(options, simulation, series);
+  if (simulation.failure()) {
+    spdlog::error("shear failed at step {}: {}", simulation.failure()->step,
+                  simulation.failure()->reason);
+    return internal_error;
+  }
+  const double particle_steps = static_cast<double>(simulation.particles().size()) *
+                                static_cast<double>(options.relaxation_steps + options.shear_steps);
+  spdlog::info("{:.3g} particle-steps in {:.1f} s: {:.3g} particle-steps/s", particle_steps,
+               seconds, particle_steps / seconds);
+  if (series.columns.empty() || series["step"].size() < 2) {
+    spdlog::warn("fewer than 2 records: no steady stress ratio (record_interval {})",
+                 options.record_interval);
+    return done;
+  }
+  // mu_b = -sigma_xy / sigma_yy over the final fraction of the series.
+  std::vector<double> minus_shear_stress = series["sigma_xy"];
+  for (double& value : minus_shear_stress) value = -value;
+  const reduce::SteadyValue stress_ratio =
+      reduce::steady_ratio(minus_shear_stress, series["sigma_yy"], options.steady_fraction);
+  const reduce::SteadyValue normal_stress =
+      reduce::steady_value(series["sigma_yy"], options.steady_fraction);
+  fmt::print("stress ratio mu_b = {:.5g} +- {:.2g}{} (final {:.0f}% of {} records)\n",
+             stress_ratio.mean, stress_ratio.error,
+             stress_ratio.reliable ? "" : " (series too short for a reliable error)",
+             100 * options.steady_fraction, series["step"].size());
+  fmt::print("normal stress sigma_yy = {:.6g} +- {:.2g} Pa\n", normal_stress.mean,
+             normal_stress.error);
+  fmt::print("time series written to {}\n", options.output);
+  return done;
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<SimulateOptions>();
+  CLI::App* command = app.add_subcommand(
+      "simulate", "One relaxation and one shear run of the bicrystal (no MPI, no campaign).");
+  kernel::Scene& scene = options->scene;
+  command->add_option("--cells-x", scene.shape.cells_x, "N_x, columns of the lower half")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->add_option("--rows", scene.shape.rows, "N_y, mobile rows (even)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->add_option("--alpha", scene.shape.alpha, "overlap of neighbours in units of d")
+      ->check(CLI::Range(0.0, 0.5))
+      ->capture_default_str();
+  command->add_option("--restitution,-e", scene.restitution, "nominal restitution e (tsuji)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  command->add_option("--friction,--mu-p", options->shear.friction, "particle friction mu_p")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  command->add_option("--shear-rate", options->shear.shear_rate, "shear rate [1/s]")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  command->add_option("--time-step,--dt", scene.time_step, "time step [s]")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->add_option("--relaxation-steps", options->relaxation_steps)
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  command->add_option("--shear-steps", options->shear_steps)
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  command->add_option("--record-interval", options->record_interval, "steps between records")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->add_option("--steady-fraction", options->steady_fraction,
+                      "final fraction of the series averaged for mu_b")
+      ->check(CLI::Range(0.01, 1.0))
+      ->capture_default_str();
+  command->add_flag("--allow-unstable-time-step", options->allow_unstable_time_step,
+                    "accept a time step above the stability bound (the blow-up detector still "
+                    "watches the run)");
+  command->add_option("--output,-o", options->output, "HDF5 file for the time series")
+      ->capture_default_str();
+  command->callback([options, &exit_code] {
+    try {
+      exit_code = simulate(*options);
+    } catch (const std::invalid_argument& error) {
+      spdlog::error("{}", error.what());
+      exit_code = bad_input;
+    }
+  });
+}
+
+}  // namespace orowan::app

@@ -1,0 +1,194 @@
+// Speed of orowan against LAMMPS on the same system, in one invocation (issue 2, "Benchmark").
+//
+//   1. build the default bicrystal ((100,40), alpha 0.05, e 0.4) and relax it with orowan;
+//   2. for mu_p = 0 and mu_p = 0.1: shear the relaxed crystal at rate 1 for the same number of
+//      steps with orowan, then with LAMMPS (Debian `lmp`, serial, skin 0.3 d, newton off:
+//      its best settings here, NOTES.md);
+//   3. print particle-steps per second of each (particles incl. walls x steps / time: orowan's
+//      wall time of advance(), LAMMPS' "Loop time"), a side-by-side check that both produced the
+//      same state (sigma_yy and mu_b = -sigma_xy / sigma_yy at the last step), and end with one
+//      line per case:
+//        bench mu_p=0: orowan 5.1e7 lammps 6.0e6 particle-steps/s ratio 8.5
+//
+// Speeds are those of a shared machine: run it on an idle one to quote them.
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "kernel/simulation.hpp"
+#include "reference/lammps_run.hpp"
+
+namespace {
+
+using orowan::kernel::Observables;
+using orowan::kernel::Simulation;
+
+struct Options {
+  long relaxation_steps = 100000;
+  long shear_steps = 10000;  // ~7 s of LAMMPS at 6e6 particle-steps/s on 4221 particles
+  double shear_rate = 1.0;
+  int repeats = 1;  // timed runs of each code and case; the fastest counts
+  bool keep_lammps_directory = false;
+};
+
+struct CaseResult {
+  double friction = 0.0;
+  double orowan_speed = 0.0;  // particle-steps/s
+  double lammps_speed = 0.0;
+};
+
+// "5.1e7": two significant digits, exponent without sign or padding.
+std::string short_scientific(double value) {
+  if (!(value > 0.0) || !std::isfinite(value)) return fmt::format("{}", value);
+  int exponent = static_cast<int>(std::floor(std::log10(value)));
+  double mantissa = value / std::pow(10.0, exponent);
+  if (std::round(mantissa * 10.0) >= 100.0) {
+    mantissa /= 10.0;
+    ++exponent;
+  }
+  return fmt::format("{:.1f}e{}", mantissa, exponent);
+}
+
+double relative_difference(double a, double b) {
+  return std::fabs(a - b) / std::max(std::fabs(a), std::fabs(b));
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+CaseResult run_case(const Simulation& relaxed, double friction, const Options& options) {
+  const double particle_count = static_cast<double>(relaxed.particles().size());
+  const double steps = static_cast<double>(options.shear_steps);
+  CaseResult result;
+  result.friction = friction;
+
+  // orowan: record only the last step (the virial is computed on recording steps only).
+  // Each repeat starts from the same relaxed state; the fastest counts.
+  Simulation simulation = relaxed;
+  double orowan_seconds = 0.0;
+  for (int repeat = 0; repeat < options.repeats; ++repeat) {
+    simulation = relaxed;
+    simulation.start_shear({options.shear_rate, friction});
+    const auto start = std::chrono::steady_clock::now();
+    simulation.advance(options.shear_steps, options.shear_steps);
+    const double seconds = seconds_since(start);
+    orowan_seconds = repeat == 0 ? seconds : std::min(orowan_seconds, seconds);
+    if (simulation.failure()) {
+      throw std::runtime_error(fmt::format("orowan run failed at step {}: {}",
+                                           simulation.failure()->step,
+                                           simulation.failure()->reason));
+    }
+  }
+  result.orowan_speed = particle_count * steps / orowan_seconds;
+  spdlog::info("mu_p={}: orowan {} steps in {:.2f} s: {} particle-steps/s", friction,
+               options.shear_steps, orowan_seconds, short_scientific(result.orowan_speed));
+
+  // LAMMPS on the same relaxed state, observables at steps 0 and N only.
+  orowan::reference::LammpsJob job;
+  job.scene = relaxed.scene();
+  job.particles = relaxed.particles();
+  job.box = relaxed.box();
+  job.protocol = orowan::kernel::WallProtocol::shear;
+  job.shear_rate = options.shear_rate;
+  job.friction = friction;
+  job.steps = options.shear_steps;
+  job.observable_interval = options.shear_steps;
+  job.newton_pair = false;
+  orowan::reference::LammpsResult lammps;
+  double lammps_seconds = 0.0;
+  for (int repeat = 0; repeat < options.repeats; ++repeat) {
+    lammps = orowan::reference::run_lammps(job, options.keep_lammps_directory);
+    lammps_seconds =
+        repeat == 0 ? lammps.loop_time.seconds : std::min(lammps_seconds, lammps.loop_time.seconds);
+  }
+  orowan::reference::LoopTime fastest = lammps.loop_time;
+  fastest.seconds = lammps_seconds;
+  result.lammps_speed = fastest.particle_steps_per_second();
+  spdlog::info("mu_p={}: lammps {} steps in {:.2f} s ({} atoms): {} particle-steps/s", friction,
+               fastest.steps, fastest.seconds, fastest.atoms,
+               short_scientific(result.lammps_speed));
+
+  // Same result? Both at the last step.
+  const Observables& k = simulation.last_observables();
+  const orowan::reference::LammpsObservables& l = lammps.observables.back();
+  const double mobile = static_cast<double>(simulation.particles().mobile_count());
+  // mu_b = -sigma_xy / sigma_yy (issue 4): compressive stresses are positive here, so the
+  // shear stress of the wall dragged in +x is negative.
+  const double kernel_mu_b = -k.sigma_xy / k.sigma_yy;
+  const double lammps_mu_b = -l.sigma_xy / l.sigma_yy;
+  fmt::print("check mu_p={} at step {} (strain {:.3g}):\n", friction, k.step, k.strain);
+  fmt::print("  sigma_yy  orowan {:.10g} Pa  lammps {:.10g} Pa  relative difference {:.2e}\n",
+             k.sigma_yy, l.sigma_yy, relative_difference(k.sigma_yy, l.sigma_yy));
+  fmt::print("  mu_b      orowan {:.10g}     lammps {:.10g}     relative difference {:.2e}\n",
+             kernel_mu_b, lammps_mu_b, relative_difference(kernel_mu_b, lammps_mu_b));
+  fmt::print("  Z         orowan {:.10g}     lammps {:.10g}\n", k.coordination,
+             static_cast<double>(l.mobile_contacts) / mobile);
+  if (l.step != k.step) {
+    throw std::runtime_error(
+        fmt::format("LAMMPS' last observables are of step {}, orowan's of {}", l.step, k.step));
+  }
+  return result;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  CLI::App app{
+      "orowan against LAMMPS: particle-steps per second on the relaxed (100,40), "
+      "alpha 0.05, e 0.4 crystal sheared at rate 1, mu_p = 0 and 0.1"};
+  app.add_option("--relaxation-steps", options.relaxation_steps, "orowan relaxation steps")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--steps", options.shear_steps, "shear steps of each timed run")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--repeats", options.repeats,
+                 "timed runs of each code and case, the fastest counts (use 3 on a busy machine)")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--keep-lammps-directory", options.keep_lammps_directory,
+               "keep LAMMPS' working directories (data, input, log) for inspection");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (!orowan::reference::find_lammps_executable()) {
+      spdlog::error("LAMMPS executable 'lmp' not on PATH; install it: apt-get install lammps");
+      return 1;
+    }
+    const orowan::kernel::Scene scene;  // (100,40), alpha 0.05, e 0.4, dt 8.9e-6, skin 0.3 d
+    Simulation relaxed{scene};
+    spdlog::info("relaxing ({},{}) alpha {} e {}: {} particles ({} mobile), {} steps",
+                 scene.shape.cells_x, scene.shape.rows, scene.shape.alpha, scene.restitution,
+                 relaxed.particles().size(), relaxed.particles().mobile_count(),
+                 options.relaxation_steps);
+    const auto start = std::chrono::steady_clock::now();
+    relaxed.start_relaxation();
+    relaxed.advance(options.relaxation_steps);
+    if (relaxed.failure()) {
+      spdlog::error("relaxation failed at step {}: {}", relaxed.failure()->step,
+                    relaxed.failure()->reason);
+      return 1;
+    }
+    spdlog::info("relaxed in {:.1f} s", seconds_since(start));
+
+    std::vector<CaseResult> results;
+    for (const double friction : {0.0, 0.1})
+      results.push_back(run_case(relaxed, friction, options));
+    for (const CaseResult& r : results) {
+      fmt::print("bench mu_p={}: orowan {} lammps {} particle-steps/s ratio {:.1f}\n", r.friction,
+                 short_scientific(r.orowan_speed), short_scientific(r.lammps_speed),
+                 r.orowan_speed / r.lammps_speed);
+    }
+  } catch (const std::exception& error) {
+    spdlog::error("{}", error.what());
+    return 1;
+  }
+  return 0;
+}

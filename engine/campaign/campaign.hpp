@@ -1,0 +1,54 @@
+#pragma once
+// A campaign: the YAML file a user writes (campaigns/*.yaml), parsed and validated.
+// Contract shared by the planner, the MPI farm, the store and the reducer.
+
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "kernel/material.hpp"
+
+namespace orowan::engine {
+
+// Invalid campaign input. what() names the file, the line and column (from yaml-cpp), the key
+// and what is expected, e.g.
+//   "campaigns/x.yaml:12:3: grid.alpha[2] = 0.7: must be in (0, 0.5)".
+struct CampaignError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Protocol {
+  long relaxation_steps = 0;     // steps of the relaxation at mu_p = 0
+  long shear_steps = 0;          // steps of every shear run
+  long record_interval = 0;      // steps between two recorded observables (shear runs)
+  long checkpoint_interval = 0;  // steps between two checkpoints of a running run
+};
+
+struct Grid {
+  std::vector<std::array<int, 2>> sizes;  // [N_x, N_y]
+  std::vector<double> alpha;
+  std::vector<double> shear_rate;   // [1/s]
+  std::vector<double> friction;     // mu_p
+  std::vector<double> restitution;  // nominal e
+};
+
+struct Campaign {
+  std::string name;
+  std::string store;        // path of the HDF5 store, relative to the working directory
+  std::string source_path;  // file it was read from
+  std::string source_text;  // the YAML text as read (stored verbatim in the store)
+  kernel::Material material;
+  double time_step = 8.9e-6;  // [s]
+  Protocol protocol;
+  Grid grid;
+};
+
+// Reads and validates; throws CampaignError on the first problem found.
+// `allow_unstable_time_step` skips only the time-step stability bound (`orowan run
+// --allow-unstable-time-step`: the blow-up detector still watches every run).
+Campaign load_campaign(const std::string& path, bool allow_unstable_time_step = false);
+Campaign parse_campaign(const std::string& yaml_text, const std::string& source_path,
+                        bool allow_unstable_time_step = false);
+
+}  // namespace orowan::engine

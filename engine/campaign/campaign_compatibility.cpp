@@ -1,0 +1,134 @@
+#include "engine/campaign/campaign_compatibility.hpp"
+
+#include <algorithm>
+#include <optional>
+#include <set>
+
+#include <fmt/format.h>
+
+namespace orowan::engine {
+namespace {
+
+std::string show(double value) { return fmt::format("{}", value); }
+std::string show(long value) { return fmt::format("{}", value); }
+std::string show(const std::string& value) { return fmt::format("'{}'", value); }
+std::string show(const std::array<int, 2>& size) { return fmt::format("[{}, {}]", size[0], size[1]); }
+
+// Collects the first difference of the fixed parameters (a different campaign).
+class FixedParameters {
+ public:
+  template <typename T>
+  void compare(const char* key, const T& stored, const T& requested) {
+    if (difference_ || stored == requested) return;
+    difference_ = fmt::format("{}: the store holds {}, the file says {}", key, show(stored),
+                              show(requested));
+  }
+  const std::optional<std::string>& difference() const { return difference_; }
+
+ private:
+  std::optional<std::string> difference_;
+};
+
+// One grid list: values of the store missing from the file, and values the file adds.
+struct ListChange {
+  std::string missing;
+  std::string added;
+};
+
+template <typename T>
+ListChange compare_list(const std::vector<T>& stored, const std::vector<T>& requested) {
+  const auto holds = [](const std::vector<T>& list, const T& value) {
+    return std::find(list.begin(), list.end(), value) != list.end();
+  };
+  ListChange change;
+  for (const T& value : stored) {
+    if (!holds(requested, value)) change.missing += (change.missing.empty() ? "" : ", ") + show(value);
+  }
+  for (const T& value : requested) {
+    if (!holds(stored, value)) change.added += (change.added.empty() ? "" : ", ") + show(value);
+  }
+  return change;
+}
+
+}  // namespace
+
+const char* to_string(CampaignRelation relation) {
+  switch (relation) {
+    case CampaignRelation::same:
+      return "same";
+    case CampaignRelation::extension:
+      return "extension";
+    case CampaignRelation::foreign:
+      return "foreign";
+  }
+  return "foreign";
+}
+
+CampaignComparison compare_campaigns(const Campaign& stored, const Campaign& requested) {
+  FixedParameters fixed;
+  fixed.compare("name", stored.name, requested.name);
+  fixed.compare("material.density", stored.material.density, requested.material.density);
+  fixed.compare("material.diameter", stored.material.diameter, requested.material.diameter);
+  fixed.compare("material.youngs_modulus", stored.material.youngs_modulus,
+                requested.material.youngs_modulus);
+  fixed.compare("material.poisson_ratio", stored.material.poisson_ratio,
+                requested.material.poisson_ratio);
+  fixed.compare("time_step", stored.time_step, requested.time_step);
+  fixed.compare("protocol.relaxation_steps", stored.protocol.relaxation_steps,
+                requested.protocol.relaxation_steps);
+  fixed.compare("protocol.shear_steps", stored.protocol.shear_steps,
+                requested.protocol.shear_steps);
+  fixed.compare("protocol.record_interval", stored.protocol.record_interval,
+                requested.protocol.record_interval);
+  fixed.compare("protocol.checkpoint_interval", stored.protocol.checkpoint_interval,
+                requested.protocol.checkpoint_interval);
+  if (fixed.difference()) {
+    return {CampaignRelation::foreign,
+            *fixed.difference() + " (only new grid values may be added to a stored campaign)"};
+  }
+
+  const std::vector<std::pair<const char*, ListChange>> lists = {
+      {"grid.sizes", compare_list(stored.grid.sizes, requested.grid.sizes)},
+      {"grid.alpha", compare_list(stored.grid.alpha, requested.grid.alpha)},
+      {"grid.shear_rate", compare_list(stored.grid.shear_rate, requested.grid.shear_rate)},
+      {"grid.friction", compare_list(stored.grid.friction, requested.grid.friction)},
+      {"grid.restitution", compare_list(stored.grid.restitution, requested.grid.restitution)},
+  };
+  std::string added;
+  for (const auto& [key, change] : lists) {
+    if (!change.missing.empty()) {
+      return {CampaignRelation::foreign,
+              fmt::format("{}: the store holds runs at {}, which the file drops (a stored "
+                          "campaign may only gain grid values)",
+                          key, change.missing)};
+    }
+    if (!change.added.empty()) {
+      added += fmt::format("{}{} + {}", added.empty() ? "" : "; ", key, change.added);
+    }
+  }
+  if (added.empty()) return {CampaignRelation::same, ""};
+  return {CampaignRelation::extension, added};
+}
+
+CampaignComparison compare_with_stored(const std::string& stored_yaml,
+                                       const std::string& stored_source,
+                                       const Campaign& requested) {
+  try {
+    return compare_campaigns(parse_campaign(stored_yaml, stored_source), requested);
+  } catch (const CampaignError& error) {
+    return {CampaignRelation::foreign,
+            fmt::format("the store's campaign no longer reads as a campaign: {}", error.what())};
+  }
+}
+
+std::vector<std::size_t> runs_not_in(const RunPlan& stored, const RunPlan& requested) {
+  std::set<std::string> stored_ids;
+  for (const PlannedRun& run : stored.runs) stored_ids.insert(run.id);
+  std::vector<std::size_t> added;
+  for (std::size_t i = 0; i < requested.runs.size(); ++i) {
+    if (!stored_ids.contains(requested.runs[i].id)) added.push_back(i);
+  }
+  return added;
+}
+
+}  // namespace orowan::engine

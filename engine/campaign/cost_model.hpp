@@ -1,0 +1,49 @@
+#pragma once
+// Expected cost of a run: particle count x steps / measured kernel speed.
+//
+// The kernel's cost per step is its pair loop over ~3 contacts per particle (every particle,
+// mobile and wall, is in the loop), so the time of a run is close to
+//   core-seconds = particle_count * steps / speed,
+// with one speed for the frictionless law (mu_p = 0: relaxations and frictionless shear; no
+// tangential history, torques or spins) and one for the Hertz-Mindlin law with friction.
+//
+// Recalibrating: the kernel gets faster, and clusters differ. `orowan plan --calibrate` times
+// the kernel on this machine (the (100,40) crystal, alpha 0.05, e 0.4, as bench/ does) and
+// prints both speeds; put them into `calibrated_kernel_speed` below (with the date, machine
+// and kernel commit), or pass them to `orowan plan --speed-frictionless/--speed-frictional`
+// for another machine. Nothing else holds the numbers.
+
+#include <cstddef>
+
+#include "kernel/scene.hpp"
+
+namespace orowan::engine {
+
+struct PlannedRun;
+
+struct KernelSpeed {
+  double frictionless = 0.0;  // particle-steps per second of one core, mu_p = 0
+  double frictional = 0.0;    // particle-steps per second of one core, mu_p > 0
+};
+
+// Measured 2026-12-14 with `orowan plan --calibrate` on the 2-core development machine
+// (x86-64-v3 Release build, kernel with the vectorised frictional loop; CPU time, so the load
+// of other processes counts only through shared caches): 8.1-8.3e7 and 3.2-3.4e7
+// particle-steps/s over three repeats. The shear runs of campaigns/demo.yaml took 0.8-1.2x
+// their estimate with these values (faster at low shear rates, slower at high ones: neighbour
+// lists are rebuilt more often when the walls move fast).
+inline constexpr KernelSpeed calibrated_kernel_speed{.frictionless = 8.0e7, .frictional = 3.2e7};
+
+// All particles the kernel integrates or evaluates: mobile ones and both wall rows.
+std::size_t particle_count(const kernel::BicrystalShape& shape, const kernel::Material& material);
+
+// core-seconds of `steps` steps of `particles` particles.
+double core_seconds(double particles, double steps, bool frictional, const KernelSpeed& speed);
+
+// Whether a run uses the frictional law (shear with mu_p > 0; relaxations are at mu_p = 0).
+bool is_frictional(const PlannedRun& run);
+double particle_steps(const PlannedRun& run);
+double estimated_core_seconds(const PlannedRun& run,
+                              const KernelSpeed& speed = calibrated_kernel_speed);
+
+}  // namespace orowan::engine

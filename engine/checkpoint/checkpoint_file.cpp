@@ -1,0 +1,123 @@
+#include "engine/checkpoint/checkpoint_file.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "engine/hdf5/dataset.hpp"
+#include "engine/hdf5/error.hpp"
+#include "engine/hdf5/file.hpp"
+
+namespace orowan::engine {
+namespace {
+
+constexpr const char* format_name = "orowan-checkpoint";
+constexpr std::int64_t format_version = 1;
+
+// Makes `path` (a file or a directory) durable before it is relied upon.
+void sync_to_disk(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+void write_contents(const std::string& path, const RunCheckpoint& checkpoint) {
+  hdf5::File file = hdf5::File::create(path, hdf5::serial_file_access());
+  hdf5::write_attribute(file, "format", std::string(format_name));
+  hdf5::write_attribute(file, "format_version", format_version);
+  hdf5::write_attribute(file, "run_id", checkpoint.run_id);
+  hdf5::write_attribute(file, "wall_seconds", checkpoint.wall_seconds);
+  hdf5::write_attribute(file, "restarts", checkpoint.restarts);
+  for (const auto& [name, values] : checkpoint.state.reals) {
+    hdf5::write_vector<double>(file, "reals/" + name, values);
+  }
+  for (const auto& [name, values] : checkpoint.state.integers) {
+    hdf5::write_vector<std::int64_t>(file, "integers/" + name, values);
+  }
+  for (std::size_t k = 0; k < observable_count; ++k) {
+    hdf5::write_vector<double>(file, fmt::format("series/{}", store_layout::observables[k]),
+                               checkpoint.series.columns[k]);
+  }
+  file.close();
+}
+
+// Names of the datasets in group `group` of `file`.
+std::vector<std::string> member_names(const hdf5::File& file, const char* group) {
+  std::vector<std::string> names;
+  if (!hdf5::exists(file, group)) return names;
+  const hdf5::Group members = hdf5::Group::open(file, group);
+  // HDF5 1.10 API: H5Literate with H5L_info_t (H5Literate2 appeared in 1.12).
+  const auto collect = [](hid_t, const char* name, const H5L_info_t*, void* data) -> herr_t {
+    static_cast<std::vector<std::string>*>(data)->push_back(name);
+    return 0;
+  };
+  hdf5::check_status(H5Literate(members.id(), H5_INDEX_NAME, H5_ITER_INC, nullptr, collect, &names),
+                     fmt::format("list '{}' of '{}'", group, file.file_path()));
+  return names;
+}
+
+}  // namespace
+
+std::string checkpoint_directory(const std::string& store_path) {
+  return store_path + ".checkpoints";
+}
+
+std::string run_checkpoint_path(const std::string& directory, const std::string& run_id) {
+  return (std::filesystem::path(directory) / (run_id + ".h5")).string();
+}
+
+std::string relaxed_state_path(const std::string& directory, const std::string& run_id) {
+  return (std::filesystem::path(directory) / "relaxed" / (run_id + ".h5")).string();
+}
+
+void write_checkpoint_file(const std::string& path, const RunCheckpoint& checkpoint) {
+  const std::filesystem::path target(path);
+  std::filesystem::create_directories(target.parent_path());
+  const std::string temporary = path + ".tmp";
+  write_contents(temporary, checkpoint);
+  sync_to_disk(temporary);
+  std::filesystem::rename(temporary, target);
+  sync_to_disk(target.parent_path().string());
+}
+
+std::optional<RunCheckpoint> read_checkpoint_file(const std::string& path,
+                                                  const std::string& expected_run_id) {
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  const hdf5::File file =
+      hdf5::File::open(path, hdf5::File::Mode::read_only, hdf5::serial_file_access(false));
+  const bool tagged = hdf5::has_attribute(file, "format") &&
+                      hdf5::read_string_attribute(file, "format") == format_name &&
+                      hdf5::read_integer_attribute(file, "format_version") == format_version;
+  if (!tagged) throw std::runtime_error(fmt::format("'{}' is not an orowan checkpoint", path));
+  RunCheckpoint checkpoint;
+  checkpoint.run_id = hdf5::read_string_attribute(file, "run_id");
+  if (checkpoint.run_id != expected_run_id) {
+    throw std::runtime_error(fmt::format("'{}' is the checkpoint of run {}, not of run {}", path,
+                                         checkpoint.run_id, expected_run_id));
+  }
+  checkpoint.wall_seconds = hdf5::read_real_attribute(file, "wall_seconds");
+  checkpoint.restarts = hdf5::read_integer_attribute(file, "restarts");
+  for (const std::string& name : member_names(file, "reals")) {
+    checkpoint.state.reals[name] = hdf5::read_vector<double>(file, "reals/" + name);
+  }
+  for (const std::string& name : member_names(file, "integers")) {
+    checkpoint.state.integers[name] = hdf5::read_vector<std::int64_t>(file, "integers/" + name);
+  }
+  for (std::size_t k = 0; k < observable_count; ++k) {
+    checkpoint.series.columns[k] =
+        hdf5::read_vector<double>(file, fmt::format("series/{}", store_layout::observables[k]));
+  }
+  return checkpoint;
+}
+
+void remove_checkpoint_file(const std::string& path) {
+  std::error_code ignored;
+  std::filesystem::remove(path, ignored);
+}
+
+}  // namespace orowan::engine

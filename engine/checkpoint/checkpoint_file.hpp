@@ -1,0 +1,51 @@
+#pragma once
+// Checkpoint files of running runs and the relaxed states shear runs start from.
+//
+// They live beside the store, in `<store>.checkpoints/`:
+//   <run id>.h5           the latest checkpoint of a run in progress (removed once it is stored)
+//   relaxed/<run id>.h5   the complete kernel state at the end of a relaxation, which every
+//                         shear run of that relaxation restores (kept: a campaign extended
+//                         later starts new shear runs from it)
+// Each is a serial HDF5 file written atomically: into `<name>.tmp`, fsync'ed, then renamed over
+// the old one, so a kill at any moment leaves either the previous or the new file, never a
+// torn one. A serial file closed and renamed by one rank is visible to a rank on another node
+// that opens it afterwards (close-to-open consistency of NFS and parallel file systems), which
+// independent MPI-IO writes into the shared store do not guarantee without a sync.
+//
+// Layout: attributes format = "orowan-checkpoint", format_version = 1, run_id, wall_seconds,
+// restarts; /reals/<name> float64 and /integers/<name> int64 (kernel::Checkpoint, stored
+// exactly, so a restored run continues bit for bit); /series/<observable> float64 (the records
+// of a shear run so far).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "engine/store/recorded_series.hpp"
+#include "kernel/checkpoint.hpp"
+
+namespace orowan::engine {
+
+struct RunCheckpoint {
+  std::string run_id;
+  kernel::Checkpoint state;
+  RecordedSeries series;      // shear runs: records up to the checkpoint step
+  double wall_seconds = 0.0;  // compute time spent on the run so far, over all jobs
+  std::int64_t restarts = 0;  // times the run was resumed from a checkpoint
+};
+
+std::string checkpoint_directory(const std::string& store_path);  // "<store>.checkpoints"
+std::string run_checkpoint_path(const std::string& directory, const std::string& run_id);
+std::string relaxed_state_path(const std::string& directory, const std::string& run_id);
+
+// Writes atomically (creating the directories it needs).
+void write_checkpoint_file(const std::string& path, const RunCheckpoint& checkpoint);
+
+// The checkpoint at `path`, or nothing if there is none. Throws std::runtime_error if the file
+// is not a checkpoint of `expected_run_id`.
+std::optional<RunCheckpoint> read_checkpoint_file(const std::string& path,
+                                                  const std::string& expected_run_id);
+
+void remove_checkpoint_file(const std::string& path);
+
+}  // namespace orowan::engine

@@ -1,0 +1,193 @@
+#include "engine/farm/campaign_runner.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <optional>
+#include <sstream>
+
+#include "engine/campaign/campaign.hpp"
+#include "engine/campaign/campaign_compatibility.hpp"
+#include "engine/campaign/run_plan.hpp"
+#include "engine/checkpoint/checkpoint_file.hpp"
+#include "engine/farm/bookkeeper.hpp"
+#include "engine/farm/farm.hpp"
+#include "engine/farm/stop_signals.hpp"
+#include "engine/mpi/communicator.hpp"
+#include "engine/store/lock_file.hpp"
+#include "engine/store/store.hpp"
+#include "engine/store/store_extension.hpp"
+
+namespace orowan::engine {
+namespace {
+
+enum class ErrorKind : int { none = 0, campaign, foreign, store, busy, other };
+
+// Runs `action` on rank 0 only; an exception there is rethrown, as the same type with the
+// same message, on every rank.
+void on_root(const mpi::Communicator& communicator, const std::function<void()>& action) {
+  int kind = static_cast<int>(ErrorKind::none);
+  std::string message;
+  if (communicator.is_root()) {
+    try {
+      action();
+    } catch (const CampaignError& error) {
+      kind = static_cast<int>(ErrorKind::campaign), message = error.what();
+    } catch (const ForeignStore& error) {
+      kind = static_cast<int>(ErrorKind::foreign), message = error.what();
+    } catch (const StoreError& error) {
+      kind = static_cast<int>(ErrorKind::store), message = error.what();
+    } catch (const StoreBusy& error) {
+      kind = static_cast<int>(ErrorKind::busy), message = error.what();
+    } catch (const std::exception& error) {
+      kind = static_cast<int>(ErrorKind::other), message = error.what();
+    }
+  }
+  communicator.broadcast(kind);
+  if (kind == static_cast<int>(ErrorKind::none)) return;
+  communicator.broadcast(message);
+  switch (static_cast<ErrorKind>(kind)) {
+    case ErrorKind::campaign:
+      throw CampaignError(message);
+    case ErrorKind::foreign:
+      throw ForeignStore(message);
+    case ErrorKind::store:
+      throw StoreError(message);
+    case ErrorKind::busy:
+      throw StoreBusy(message);
+    default:
+      throw std::runtime_error(message);
+  }
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw CampaignError(fmt::format("{}: cannot read the campaign file", path));
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+enum class StorePlan : int { create = 0, resume = 1, extend = 2 };
+
+// The store's campaign against the requested one. The stored text is parsed with the same
+// time-step licence as the request, so a store made with --allow-unstable-time-step resumes.
+CampaignComparison compare_with_store(const Store& store, const Campaign& campaign,
+                                      bool allow_unstable_time_step) {
+  const std::string source = store.path() + ":/campaign/yaml";
+  if (!allow_unstable_time_step)
+    return compare_with_stored(store.campaign_yaml(), source, campaign);
+  return compare_campaigns(parse_campaign(store.campaign_yaml(), source, true), campaign);
+}
+
+StorePlan decide(const std::string& store_path, const Campaign& campaign,
+                 bool allow_unstable_time_step) {
+  if (!std::filesystem::exists(store_path)) return StorePlan::create;
+  const Store stored = Store::open_serial(store_path);
+  const CampaignComparison comparison =
+      compare_with_store(stored, campaign, allow_unstable_time_step);
+  switch (comparison.relation) {
+    case CampaignRelation::same:
+      spdlog::info("resuming the campaign '{}' in {}", campaign.name, store_path);
+      return StorePlan::resume;
+    case CampaignRelation::extension:
+      spdlog::info("extending the campaign '{}' in {}: {}", campaign.name, store_path,
+                   comparison.reason);
+      return StorePlan::extend;
+    case CampaignRelation::foreign:
+      break;
+  }
+  throw ForeignStore(fmt::format(
+      "{} holds another campaign than {}: {}. Point `store` (or --store) at a new file, or run "
+      "the store's own campaign (its text is in {}:/campaign/yaml)",
+      store_path, campaign.source_path, comparison.reason, store_path));
+}
+
+// Creates the store for `plan` beside its final path, copies the old store's runs into it when
+// extending, and moves it into place (collective).
+void build_store(const mpi::Communicator& communicator, const std::string& store_path,
+                 const Campaign& campaign, const RunPlan& plan, StorePlan how) {
+  const std::string fresh_path = store_path + ".new";
+  Store fresh = Store::create(communicator.get(), fresh_path, campaign, plan);
+  on_root(communicator, [&] {
+    if (how != StorePlan::extend) return;
+    const Store old = Store::open_serial(store_path);
+    const std::size_t copied = copy_runs(old, fresh, plan);
+    spdlog::info("copied the {} runs of the old store; {} runs are new", copied,
+                 plan.runs.size() - copied);
+  });
+  fresh.close();
+  on_root(communicator, [&] {
+    if (how == StorePlan::extend) std::filesystem::rename(store_path, store_path + ".previous");
+    std::filesystem::rename(fresh_path, store_path);
+  });
+  communicator.barrier();
+}
+
+}  // namespace
+
+CampaignRunResult run_campaign(const CampaignRunOptions& options, MPI_Comm world) {
+  const mpi::Communicator communicator(world);
+  const StopSignals stop_signals;
+
+  std::string text;
+  on_root(communicator, [&] { text = read_text(options.campaign_path); });
+  communicator.broadcast(text);
+  // Every rank parses the same text, so a bad campaign throws the same error everywhere.
+  const Campaign campaign =
+      parse_campaign(text, options.campaign_path, options.allow_unstable_time_step);
+  const RunPlan plan = plan_runs(campaign);
+  const std::string store_path = options.store_path.empty() ? campaign.store : options.store_path;
+  const std::string checkpoints = checkpoint_directory(store_path);
+  if (communicator.is_root()) {
+    spdlog::info("campaign '{}': {} runs ({} relaxations, {} shear runs) into {} on {} rank(s)",
+                 campaign.name, plan.runs.size(), plan.relaxation_count, plan.shear_count(),
+                 store_path, communicator.size());
+  }
+
+  std::optional<LockFile> lock;
+  on_root(communicator, [&] { lock.emplace(LockFile::acquire(store_path + ".lock")); });
+
+  int how = 0;
+  on_root(communicator, [&] {
+    how = static_cast<int>(decide(store_path, campaign, options.allow_unstable_time_step));
+  });
+  communicator.broadcast(how);
+  if (static_cast<StorePlan>(how) != StorePlan::resume) {
+    build_store(communicator, store_path, campaign, plan, static_cast<StorePlan>(how));
+  }
+
+  Store store = Store::open(communicator.get(), store_path);
+  const FarmSettings settings{.checkpoint_directory = checkpoints,
+                              .poll_interval = options.poll_interval};
+  int interrupted = 0;
+  if (communicator.is_root()) {
+    spdlog::info("store {} (MPI-IO layer: {})", store_path, store.mpi_io_layer());
+    Bookkeeper bookkeeper(store, plan, checkpoints);
+    const FarmOutcome outcome = communicator.size() == 1
+                                    ? run_serially(store, plan, bookkeeper, *lock, settings)
+                                    : run_master(communicator.get(), bookkeeper, *lock, settings);
+    interrupted = outcome == FarmOutcome::interrupted ? 1 : 0;
+  } else {
+    run_worker(communicator.get(), store, plan, settings);
+  }
+  store.close();
+  communicator.broadcast(interrupted);
+  if (communicator.is_root()) {
+    if (interrupted) {
+      spdlog::warn(
+          "campaign '{}' interrupted: every running run is checkpointed in {}/; run "
+          "the same command again to resume",
+          campaign.name, checkpoints);
+    } else {
+      spdlog::info("campaign '{}' complete: store {}", campaign.name, store_path);
+    }
+    lock->release();
+  }
+  return interrupted ? CampaignRunResult::interrupted : CampaignRunResult::complete;
+}
+
+}  // namespace orowan::engine

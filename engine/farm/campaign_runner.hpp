@@ -1,0 +1,40 @@
+#pragma once
+// `orowan run`: a campaign from its YAML file into its store, on every rank of the job.
+//
+// In order, every rank alike (rank 0 decides, the others follow its broadcast decision):
+//   1. read and validate the campaign (rank 0 reads the file, every rank parses the same text);
+//   2. take the store's lock (rank 0; lock_file.hpp);
+//   3. compare the campaign with the store's (campaign_compatibility.hpp): no store yet ->
+//      create it; the same campaign -> resume; new grid values -> extend (store_extension.hpp);
+//      anything else -> refuse;
+//   4. farm the runs that are not done (farm.hpp) and close the store.
+// A new store is created under `<store>.new` and renamed into place only once it has been
+// flushed and closed, so the store path never holds a file that cannot be opened.
+
+#include <mpi.h>
+
+#include <chrono>
+#include <stdexcept>
+#include <string>
+
+namespace orowan::engine {
+
+// The store holds another campaign. what() says what differs.
+struct ForeignStore : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct CampaignRunOptions {
+  std::string campaign_path;
+  std::string store_path;  // empty: the campaign's `store`
+  bool allow_unstable_time_step = false;
+  std::chrono::milliseconds poll_interval{20};
+};
+
+enum class CampaignRunResult { complete, interrupted };
+
+// Collective over `world`. Throws the same exception on every rank: CampaignError (bad
+// campaign), ForeignStore, StoreError (unusable store), StoreBusy (lock held by a live run).
+CampaignRunResult run_campaign(const CampaignRunOptions& options, MPI_Comm world);
+
+}  // namespace orowan::engine

@@ -1,0 +1,40 @@
+#pragma once
+// Farming the runs of a campaign: the master on rank 0, workers on every other rank, or, with
+// one rank, the whole campaign in one process.
+
+#include <mpi.h>
+
+#include <chrono>
+#include <string>
+
+#include "engine/campaign/run_plan.hpp"
+#include "engine/farm/bookkeeper.hpp"
+#include "engine/store/lock_file.hpp"
+#include "engine/store/store.hpp"
+
+namespace orowan::engine {
+
+struct FarmSettings {
+  std::string checkpoint_directory;
+  // How long an idle rank sleeps between two MPI_Iprobe polls: short against a run, long
+  // enough that an idle rank uses well under 1% of a core.
+  std::chrono::milliseconds poll_interval{20};
+};
+
+enum class FarmOutcome { complete, interrupted };
+
+// Rank 0 of a job with workers: hands out runs, records their state, logs progress. Returns
+// once every run is done or failed, or, after a stop request, once every worker has
+// checkpointed and reported.
+FarmOutcome run_master(MPI_Comm communicator, Bookkeeper& bookkeeper, LockFile& lock,
+                       const FarmSettings& settings);
+
+// Every other rank: runs what the master assigns until it says quit.
+void run_worker(MPI_Comm communicator, const Store& store, const RunPlan& plan,
+                const FarmSettings& settings);
+
+// One rank: master and worker in one process.
+FarmOutcome run_serially(const Store& store, const RunPlan& plan, Bookkeeper& bookkeeper,
+                         LockFile& lock, const FarmSettings& settings);
+
+}  // namespace orowan::engine

@@ -1,0 +1,135 @@
+#include "engine/farm/messages.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+#include <thread>
+
+#include "engine/store/store_layout.hpp"
+
+namespace orowan::engine::messages {
+namespace {
+
+constexpr int master = 0;
+
+// RunReport as plain bytes (the ranks of one job run the same binary).
+struct WireReport {
+  std::int64_t run = 0;
+  std::int64_t outcome = 0;
+  std::int64_t status = 0;
+  std::int64_t steps_done = 0;
+  std::int64_t failure_step = -1;
+  std::int64_t series_length = 0;
+  std::int64_t rank = -1;
+  std::int64_t restarts = 0;
+  double wall_seconds = 0.0;
+  double particle_steps_per_second = 0.0;
+  double particle_steps = 0.0;
+  char failure_reason[store_layout::failure_reason_width] = {};
+  char stop_reason[store_layout::stop_reason_width] = {};
+  char host[store_layout::host_width] = {};
+  char finished_utc[store_layout::utc_width] = {};
+};
+
+template <std::size_t N>
+void copy_text(char (&destination)[N], const std::string& text) {
+  const std::size_t length = std::min(N - 1, text.size());
+  std::memcpy(destination, text.data(), length);
+  destination[length] = '\0';
+}
+
+template <std::size_t N>
+std::string text_of(const char (&source)[N]) {
+  return std::string(source, strnlen(source, N));
+}
+
+}  // namespace
+
+std::optional<Received> probe(MPI_Comm communicator, int source) {
+  int flag = 0;
+  MPI_Status status;
+  MPI_Iprobe(source, MPI_ANY_TAG, communicator, &flag, &status);
+  if (!flag) return std::nullopt;
+  return Received{.source = status.MPI_SOURCE, .tag = status.MPI_TAG};
+}
+
+Received poll_for_message(MPI_Comm communicator, int source, std::chrono::milliseconds interval) {
+  while (true) {
+    if (const std::optional<Received> message = probe(communicator, source)) return *message;
+    std::this_thread::sleep_for(interval);
+  }
+}
+
+void send_assign(MPI_Comm communicator, int worker, std::size_t run) {
+  const std::int64_t value = static_cast<std::int64_t>(run);
+  MPI_Send(&value, 1, MPI_INT64_T, worker, assign, communicator);
+}
+
+std::size_t receive_assign(MPI_Comm communicator) {
+  std::int64_t value = 0;
+  MPI_Recv(&value, 1, MPI_INT64_T, master, assign, communicator, MPI_STATUS_IGNORE);
+  return static_cast<std::size_t>(value);
+}
+
+void send_signal(MPI_Comm communicator, int worker, Tag tag) {
+  MPI_Send(nullptr, 0, MPI_BYTE, worker, tag, communicator);
+}
+
+void receive_signal(MPI_Comm communicator, Tag tag) {
+  MPI_Recv(nullptr, 0, MPI_BYTE, master, tag, communicator, MPI_STATUS_IGNORE);
+}
+
+void send_checkpointed(MPI_Comm communicator, std::size_t run, long step) {
+  const std::int64_t values[2] = {static_cast<std::int64_t>(run), step};
+  MPI_Send(values, 2, MPI_INT64_T, master, checkpointed, communicator);
+}
+
+Checkpointed receive_checkpointed(MPI_Comm communicator, int worker) {
+  std::int64_t values[2] = {};
+  MPI_Recv(values, 2, MPI_INT64_T, worker, checkpointed, communicator, MPI_STATUS_IGNORE);
+  return Checkpointed{.run = static_cast<std::size_t>(values[0]), .step = values[1]};
+}
+
+void send_report(MPI_Comm communicator, const RunReport& report) {
+  WireReport wire;
+  wire.run = static_cast<std::int64_t>(report.run);
+  wire.outcome = static_cast<std::int64_t>(report.outcome);
+  wire.status = static_cast<std::int64_t>(report.record.status);
+  wire.steps_done = report.record.steps_done;
+  wire.failure_step = report.record.failure_step;
+  wire.series_length = report.record.series_length;
+  wire.rank = report.provenance.rank;
+  wire.restarts = report.provenance.restarts;
+  wire.wall_seconds = report.provenance.wall_seconds;
+  wire.particle_steps_per_second = report.provenance.particle_steps_per_second;
+  wire.particle_steps = report.particle_steps;
+  copy_text(wire.failure_reason, report.record.failure_reason);
+  copy_text(wire.stop_reason, report.record.stop_reason);
+  copy_text(wire.host, report.provenance.host);
+  copy_text(wire.finished_utc, report.provenance.finished_utc);
+  MPI_Send(&wire, sizeof wire, MPI_BYTE, master, Tag::report, communicator);
+}
+
+RunReport receive_report(MPI_Comm communicator, int worker) {
+  WireReport wire;
+  MPI_Recv(&wire, sizeof wire, MPI_BYTE, worker, Tag::report, communicator, MPI_STATUS_IGNORE);
+  RunReport report;
+  report.run = static_cast<std::size_t>(wire.run);
+  report.outcome = static_cast<RunOutcome>(wire.outcome);
+  report.particle_steps = wire.particle_steps;
+  report.record = RunRecord{.status = static_cast<RunStatus>(wire.status),
+                            .steps_done = wire.steps_done,
+                            .failure_step = wire.failure_step,
+                            .failure_reason = text_of(wire.failure_reason),
+                            .stop_reason = text_of(wire.stop_reason),
+                            .series_length = wire.series_length};
+  report.provenance = ProvenanceRecord{.host = text_of(wire.host),
+                                       .rank = wire.rank,
+                                       .wall_seconds = wire.wall_seconds,
+                                       .particle_steps_per_second = wire.particle_steps_per_second,
+                                       .finished_utc = text_of(wire.finished_utc),
+                                       .restarts = wire.restarts};
+  return report;
+}
+
+}  // namespace orowan::engine::messages

@@ -1,0 +1,45 @@
+#pragma once
+// One run of the plan on the embedded kernel, from its start or its latest checkpoint to its
+// end, a failure, or a stop request.
+//
+// Results depend only on the run's parameters: a relaxation starts from the bicrystal of its
+// scene; a shear run restores the complete kernel state its relaxation ended in (the relaxed
+// state file, checkpoint_file.hpp) into a Simulation of the same scene and starts shearing.
+// A run resumed from a checkpoint restores every array of the kernel's state and continues
+// bit for bit. Checkpoints are written when the run's step count reaches a multiple of its
+// checkpoint interval, and at once (at the step in progress) when a stop is requested.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "engine/campaign/run_plan.hpp"
+#include "engine/farm/run_report.hpp"
+#include "engine/store/particle_state.hpp"
+#include "engine/store/recorded_series.hpp"
+#include "kernel/failure.hpp"
+
+namespace orowan::engine {
+
+struct RunHooks {
+  std::function<bool()> stop_requested;               // asked after every step
+  std::function<void(long step)> checkpoint_written;  // after each periodic checkpoint
+};
+
+struct ExecutedRun {
+  RunOutcome outcome = RunOutcome::completed;
+  long steps_done = 0;
+  std::optional<kernel::Failure> failure;
+  RecordedSeries series;      // shear runs: every record from step 0 on
+  ParticleState state;        // at the end: relaxed state or final configuration
+  double wall_seconds = 0.0;  // over every job that worked on the run
+  std::int64_t restarts = 0;
+  long steps_this_job = 0;
+};
+
+// Runs plan.runs[run], with its checkpoints in `checkpoint_directory`.
+ExecutedRun execute_run(const RunPlan& plan, std::size_t run,
+                        const std::string& checkpoint_directory, const RunHooks& hooks);
+
+}  // namespace orowan::engine

@@ -1,0 +1,27 @@
+#include "engine/store/recorded_series.hpp"
+
+namespace orowan::engine {
+
+std::array<double, observable_count> observable_values(const kernel::Observables& o) {
+  return {static_cast<double>(o.step),
+          o.strain,
+          o.sigma_xx,
+          o.sigma_yy,
+          o.sigma_xy,
+          o.sigma_yx,
+          o.coordination,
+          o.coordination_deficit,
+          o.kinetic_energy,
+          o.elastic_energy,
+          o.wall_force_x,
+          o.wall_force_y,
+          o.wall_displacement,
+          o.max_overlap};
+}
+
+void RecordedSeries::append(const kernel::Observables& observables) {
+  const auto values = observable_values(observables);
+  for (std::size_t k = 0; k < observable_count; ++k) columns[k].push_back(values[k]);
+}
+
+}  // namespace orowan::engine

@@ -1,0 +1,197 @@
+#include "engine/store/run_table.hpp"
+
+#include <cmath>
+
+#include "engine/campaign/cost_model.hpp"
+#include "engine/campaign/dislocation_speeds.hpp"
+#include "kernel/bicrystal.hpp"
+
+namespace orowan::engine {
+namespace {
+
+namespace layout = store_layout;
+using hdf5::Dataset;
+
+constexpr const char* integer_parameters[] = {
+    "relaxation_index", "N_x", "N_y", "N", "particle_count", "steps", "record_interval"};
+constexpr const char* real_parameters[] = {
+    "alpha", "shear_rate", "friction", "restitution", "time_step", "L", "H", "b", "v_d", "v_s"};
+
+template <class T>
+void write_one(const Dataset& column, std::size_t row, T value) {
+  column.write_rows<T>(row, std::span<const T>(&value, 1));
+}
+
+void write_text(const Dataset& column, std::size_t row, const std::string& text) {
+  column.write_strings(row, {text});
+}
+
+}  // namespace
+
+RunTable RunTable::create(const hdf5::Object& file, std::size_t run_count) {
+  return RunTable(file, true, run_count);
+}
+
+RunTable RunTable::open(const hdf5::Object& file) {
+  return RunTable(file, false, 0);
+}
+
+RunTable::RunTable(const hdf5::Object& file, bool create, std::size_t rows) {
+  if (create) {
+    runs_ = hdf5::Group::create(file, layout::runs);
+    provenance_ = hdf5::Group::create(file, layout::provenance_runs);
+    hdf5::create_string_column(runs_, "id", rows, layout::id_width);
+    hdf5::create_column<std::int8_t>(runs_, "kind", rows, 0);
+    for (const char* name : integer_parameters)
+      hdf5::create_column<std::int64_t>(runs_, name, rows, 0);
+    for (const char* name : real_parameters) hdf5::create_column<double>(runs_, name, rows, NAN);
+    status_ = hdf5::create_column<std::int8_t>(runs_, "status", rows, 0);
+    steps_done_ = hdf5::create_column<std::int64_t>(runs_, "steps_done", rows, 0);
+    failure_step_ = hdf5::create_column<std::int64_t>(runs_, "failure_step", rows, -1);
+    failure_reason_ =
+        hdf5::create_string_column(runs_, "failure_reason", rows, layout::failure_reason_width);
+    stop_reason_ =
+        hdf5::create_string_column(runs_, "stop_reason", rows, layout::stop_reason_width);
+    series_length_ = hdf5::create_column<std::int64_t>(runs_, "series_length", rows, 0);
+    host_ = hdf5::create_string_column(provenance_, "host", rows, layout::host_width);
+    rank_ = hdf5::create_column<std::int64_t>(provenance_, "rank", rows, -1);
+    wall_seconds_ = hdf5::create_column<double>(provenance_, "wall_seconds", rows, 0.0);
+    speed_ = hdf5::create_column<double>(provenance_, "particle_steps_per_second", rows, 0.0);
+    finished_utc_ =
+        hdf5::create_string_column(provenance_, "finished_utc", rows, layout::utc_width);
+    restarts_ = hdf5::create_column<std::int64_t>(provenance_, "restarts", rows, 0);
+    hdf5::create_column<double>(provenance_, "estimated_core_seconds", rows, 0.0);
+    return;
+  }
+  runs_ = hdf5::Group::open(file, layout::runs);
+  provenance_ = hdf5::Group::open(file, layout::provenance_runs);
+  status_ = Dataset::open(runs_, "status");
+  steps_done_ = Dataset::open(runs_, "steps_done");
+  failure_step_ = Dataset::open(runs_, "failure_step");
+  failure_reason_ = Dataset::open(runs_, "failure_reason");
+  stop_reason_ = Dataset::open(runs_, "stop_reason");
+  series_length_ = Dataset::open(runs_, "series_length");
+  host_ = Dataset::open(provenance_, "host");
+  rank_ = Dataset::open(provenance_, "rank");
+  wall_seconds_ = Dataset::open(provenance_, "wall_seconds");
+  speed_ = Dataset::open(provenance_, "particle_steps_per_second");
+  finished_utc_ = Dataset::open(provenance_, "finished_utc");
+  restarts_ = Dataset::open(provenance_, "restarts");
+}
+
+void RunTable::write_parameters(const RunPlan& plan) const {
+  const std::size_t rows = plan.runs.size();
+  std::vector<std::string> ids(rows);
+  std::vector<std::int8_t> kinds(rows);
+  std::vector<std::vector<std::int64_t>> integers(std::size(integer_parameters),
+                                                  std::vector<std::int64_t>(rows));
+  std::vector<std::vector<double>> reals(std::size(real_parameters), std::vector<double>(rows));
+  std::vector<double> estimated(rows);
+  for (std::size_t r = 0; r < rows; ++r) {
+    const PlannedRun& run = plan.runs[r];
+    const kernel::Scene& scene = run.scene;
+    const kernel::BicrystalGeometry geometry =
+        kernel::bicrystal_geometry(scene.shape, scene.material);
+    const bool shear = run.kind == RunKind::shear;
+    const double shear_rate = shear ? run.shear.shear_rate : 0.0;
+    ids[r] = run.id;
+    kinds[r] = static_cast<std::int8_t>(run.kind);
+    const std::int64_t integer_values[] = {
+        static_cast<std::int64_t>(run.relaxation_index),
+        scene.shape.cells_x,
+        scene.shape.rows,
+        static_cast<std::int64_t>(geometry.mobile_count),
+        static_cast<std::int64_t>(particle_count(scene.shape, scene.material)),
+        run.steps,
+        run.record_interval};
+    const double real_values[] = {scene.shape.alpha,
+                                  shear_rate,
+                                  shear ? run.shear.friction : 0.0,
+                                  scene.restitution,
+                                  scene.time_step,
+                                  geometry.box.length,
+                                  geometry.box.height,
+                                  geometry.lattice_spacing,
+                                  dislocation_speed(geometry, shear_rate),
+                                  sound_speed(scene.material, scene.shape.alpha)};
+    for (std::size_t k = 0; k < integers.size(); ++k) integers[k][r] = integer_values[k];
+    for (std::size_t k = 0; k < reals.size(); ++k) reals[k][r] = real_values[k];
+    estimated[r] = run.estimated_cost;
+  }
+  Dataset::open(runs_, "id").write_strings(0, ids);
+  Dataset::open(runs_, "kind").write<std::int8_t>(kinds);
+  for (std::size_t k = 0; k < integers.size(); ++k) {
+    Dataset::open(runs_, integer_parameters[k]).write<std::int64_t>(integers[k]);
+  }
+  for (std::size_t k = 0; k < reals.size(); ++k) {
+    Dataset::open(runs_, real_parameters[k]).write<double>(reals[k]);
+  }
+  Dataset::open(provenance_, "estimated_core_seconds").write<double>(estimated);
+  // The state columns start as RunRecord{} (pending) through their fill values.
+}
+
+void RunTable::write_record(std::size_t row, const RunRecord& record) const {
+  write_one(status_, row, static_cast<std::int8_t>(record.status));
+  write_one(steps_done_, row, record.steps_done);
+  write_one(failure_step_, row, record.failure_step);
+  write_text(failure_reason_, row, record.failure_reason);
+  write_text(stop_reason_, row, record.stop_reason);
+  write_one(series_length_, row, record.series_length);
+}
+
+void RunTable::write_provenance(std::size_t row, const ProvenanceRecord& record) const {
+  write_text(host_, row, record.host);
+  write_one(rank_, row, record.rank);
+  write_one(wall_seconds_, row, record.wall_seconds);
+  write_one(speed_, row, record.particle_steps_per_second);
+  write_text(finished_utc_, row, record.finished_utc);
+  write_one(restarts_, row, record.restarts);
+}
+
+std::vector<std::string> RunTable::ids() const {
+  return Dataset::open(runs_, "id").read_strings();
+}
+
+std::vector<std::int64_t> RunTable::planned_steps() const {
+  return Dataset::open(runs_, "steps").read<std::int64_t>();
+}
+
+std::vector<RunRecord> RunTable::records() const {
+  const auto status = status_.read<std::int8_t>();
+  const auto steps_done = steps_done_.read<std::int64_t>();
+  const auto failure_step = failure_step_.read<std::int64_t>();
+  const auto failure_reason = failure_reason_.read_strings();
+  const auto stop_reason = stop_reason_.read_strings();
+  const auto series_length = series_length_.read<std::int64_t>();
+  std::vector<RunRecord> records(status.size());
+  for (std::size_t r = 0; r < records.size(); ++r) {
+    records[r] = RunRecord{.status = static_cast<RunStatus>(status[r]),
+                           .steps_done = steps_done[r],
+                           .failure_step = failure_step[r],
+                           .failure_reason = failure_reason[r],
+                           .stop_reason = stop_reason[r],
+                           .series_length = series_length[r]};
+  }
+  return records;
+}
+
+std::vector<ProvenanceRecord> RunTable::provenance() const {
+  const auto host = host_.read_strings();
+  const auto rank = rank_.read<std::int64_t>();
+  const auto wall_seconds = wall_seconds_.read<double>();
+  const auto speed = speed_.read<double>();
+  const auto finished_utc = finished_utc_.read_strings();
+  const auto restarts = restarts_.read<std::int64_t>();
+  std::vector<ProvenanceRecord> records(host.size());
+  for (std::size_t r = 0; r < records.size(); ++r) {
+    records[r] = ProvenanceRecord{.host = host[r],
+                                  .rank = rank[r],
+                                  .wall_seconds = wall_seconds[r],
+                                  .particle_steps_per_second = speed[r],
+                                  .finished_utc = finished_utc[r],
+                                  .restarts = restarts[r]};
+  }
+  return records;
+}
+
+}  // namespace orowan::engine

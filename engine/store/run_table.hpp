@@ -1,0 +1,72 @@
+#pragma once
+// The run table (/results/runs, one row per planned run, relaxations first) and the per-run
+// provenance table (/provenance/runs), as columns of the store.
+//
+// The parameter columns are written once, when the store is created. The state columns
+// (status, steps_done, failure_*, stop_reason, series_length) and the provenance row of a run
+// are written only by the master rank (rank 0), which holds the authoritative state of the
+// campaign in memory; workers write only the series and particle states of the run they hold
+// (series_table.hpp, state_table.hpp). So no two ranks ever write the same element.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/campaign/run_plan.hpp"
+#include "engine/hdf5/dataset.hpp"
+#include "engine/hdf5/object.hpp"
+#include "engine/store/store_layout.hpp"
+
+namespace orowan::engine {
+
+using store_layout::RunStatus;
+
+// Where a run stands; a function of the run's parameters once it is done or failed.
+struct RunRecord {
+  RunStatus status = RunStatus::pending;
+  std::int64_t steps_done = 0;     // steps completed (at the last checkpoint while running)
+  std::int64_t failure_step = -1;  // step at which it blew up, -1 if it did not
+  std::string failure_reason;      // why it failed ("" if it did not)
+  std::string stop_reason;         // "completed" once done
+  std::int64_t series_length = 0;  // recorded rows written to /results/series (shear runs)
+};
+
+// How and where a run was computed (not a function of the parameters).
+struct ProvenanceRecord {
+  std::string host;
+  std::int64_t rank = -1;
+  double wall_seconds = 0.0;               // summed over every job that worked on it
+  double particle_steps_per_second = 0.0;  // particle_count * steps / wall_seconds
+  std::string finished_utc;                // ISO 8601
+  std::int64_t restarts = 0;               // times it was resumed from a checkpoint
+};
+
+class RunTable {
+ public:
+  // Creates every column of both tables for `run_count` rows (collective through MPI-IO).
+  static RunTable create(const hdf5::Object& file, std::size_t run_count);
+  static RunTable open(const hdf5::Object& file);
+
+  std::size_t size() const { return static_cast<std::size_t>(status_.row_count()); }
+
+  // The parameter columns and the initial state (pending) of every run of `plan`.
+  void write_parameters(const RunPlan& plan) const;
+  void write_record(std::size_t row, const RunRecord& record) const;
+  void write_provenance(std::size_t row, const ProvenanceRecord& record) const;
+
+  std::vector<std::string> ids() const;
+  std::vector<RunRecord> records() const;
+  std::vector<ProvenanceRecord> provenance() const;
+  std::vector<std::int64_t> planned_steps() const;
+
+ private:
+  RunTable(const hdf5::Object& file, bool create, std::size_t run_count);
+
+  // Parameter columns, looked up by name when they are written.
+  hdf5::Group runs_;
+  hdf5::Group provenance_;
+  hdf5::Dataset status_, steps_done_, failure_step_, failure_reason_, stop_reason_, series_length_;
+  hdf5::Dataset host_, rank_, wall_seconds_, speed_, finished_utc_, restarts_;
+};
+
+}  // namespace orowan::engine

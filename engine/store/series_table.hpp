@@ -1,0 +1,27 @@
+#pragma once
+// /results/series/<observable>: float64 [shear runs, records]. Row = shear index (run row minus
+// the number of relaxations), column = record; entries a run has not written stay NaN.
+// A worker writes the rows of the run it holds, once, when the run ends.
+
+#include <array>
+#include <cstddef>
+
+#include "engine/hdf5/dataset.hpp"
+#include "engine/store/recorded_series.hpp"
+
+namespace orowan::engine {
+
+class SeriesTable {
+ public:
+  static SeriesTable create(const hdf5::Object& file, std::size_t shear_runs, std::size_t records);
+  static SeriesTable open(const hdf5::Object& file);
+
+  std::size_t record_capacity() const;
+  void write(std::size_t shear_row, const RecordedSeries& series) const;
+  RecordedSeries read(std::size_t shear_row, std::size_t length) const;
+
+ private:
+  std::array<hdf5::Dataset, observable_count> columns_;
+};
+
+}  // namespace orowan::engine

@@ -1,0 +1,82 @@
+#include "reduced_run.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "kernel/tsuji_damping.hpp"
+#include "reduce/rate_variables.hpp"
+#include "reduce/steady_value.hpp"
+
+namespace orowan::reduce {
+
+ReducedRun reduce_run(const ShearRun& run, const ShearSeries& series,
+                      const kernel::Material& material, const ReductionSettings& settings) {
+  ReducedRun reduced;
+  reduced.id = run.id;
+  reduced.run_row = static_cast<std::int64_t>(run.run_row);
+  reduced.cells_x = run.cells_x;
+  reduced.rows = run.rows;
+  reduced.alpha = run.alpha;
+  reduced.shear_rate = run.shear_rate;
+  reduced.friction = run.friction;
+  reduced.restitution = run.restitution;
+  reduced.mobile_count = run.mobile_count;
+
+  const double fraction = settings.window_fraction;
+  const std::size_t length = series.sigma_yy.size();
+  const std::size_t begin = steady_window_begin(length, fraction);
+  reduced.records = static_cast<std::int64_t>(length);
+  reduced.window_records = static_cast<std::int64_t>(length - begin);
+  reduced.window_start_strain = series.strain.at(begin);
+
+  const SteadyValue sigma_xx = steady_value(series.sigma_xx, fraction);
+  const SteadyValue sigma_yy = steady_value(series.sigma_yy, fraction);
+  const SteadyValue sigma_xy = steady_value(series.sigma_xy, fraction);
+  const SteadyValue deficit = steady_value(series.coordination_deficit, fraction);
+  reduced.sigma_xx = sigma_xx.mean;
+  reduced.sigma_xx_error = sigma_xx.error;
+  reduced.sigma_yy = sigma_yy.mean;
+  reduced.sigma_yy_error = sigma_yy.error;
+  reduced.sigma_yy_block_size = static_cast<std::int64_t>(sigma_yy.block_size);
+  reduced.sigma_xy = sigma_xy.mean;
+  reduced.sigma_xy_error = sigma_xy.error;
+  reduced.sigma_xy_block_size = static_cast<std::int64_t>(sigma_xy.block_size);
+  reduced.coordination_deficit = deficit.mean;
+  reduced.coordination_deficit_error = deficit.error;
+  reduced.coordination_deficit_block_size = static_cast<std::int64_t>(deficit.block_size);
+
+  const double alpha_three_halves = std::pow(run.alpha, 1.5);
+  reduced.scaled_deficit = scaled_deficit(deficit.mean, run.alpha);
+  reduced.scaled_deficit_error = alpha_three_halves * deficit.error;
+
+  reduced.dislocation_speed = run.dislocation_speed;
+  reduced.sound_speed = run.sound_speed;
+  reduced.velocity_ratio = run.dislocation_speed / run.sound_speed;
+  reduced.kappa = kernel::tsuji_kappa(run.restitution);
+
+  bool reliable = sigma_xx.reliable && sigma_yy.reliable && sigma_xy.reliable && deficit.reliable;
+  const bool confined = sigma_yy.mean > 0.0;
+  if (confined) {
+    // mu_b = -sigma_xy / sigma_yy: the ratio of the means, not the mean of the ratio.
+    const SteadyValue ratio = steady_ratio(series.sigma_xy, series.sigma_yy, fraction);
+    reduced.mu_b = -ratio.mean;
+    reduced.mu_b_error = ratio.error;
+    reduced.mu_b_block_size = static_cast<std::int64_t>(ratio.block_size);
+    reduced.mu_b_error_reliable = ratio.reliable;
+    reliable = reliable && ratio.reliable;
+    reduced.inertial_number =
+        inertial_number(run.shear_rate, material.diameter, sigma_yy.mean, material.density);
+    reduced.inertial_number_error = reduced.inertial_number * sigma_yy.error / (2.0 * sigma_yy.mean);
+  } else {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    reduced.mu_b = reduced.mu_b_error = nan;
+    reduced.inertial_number = reduced.inertial_number_error = nan;
+    reliable = false;
+  }
+  reduced.errors_reliable = reliable;
+  reduced.single_dislocation =
+      confined && single_dislocation(reduced.scaled_deficit, settings.regime_threshold);
+  return reduced;
+}
+
+}  // namespace orowan::reduce

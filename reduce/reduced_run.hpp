@@ -1,0 +1,68 @@
+#pragma once
+// The steady values of one shear run and the quantities the study derives from them.
+//
+// Definitions (docs/reduce.md):
+//   steady value X, error dX   mean over the final `window_fraction` of the series, block
+//                              averaged standard error (steady_value.hpp)
+//   mu_b = -<sigma_xy>/<sigma_yy>   bulk friction; error by the delta method on the series
+//   I    = shear_rate d / sqrt(<sigma_yy>/rho),  dI = I dsigma_yy / (2 sigma_yy)
+//   v_d/v_s, kappa(e)          parameters of the run (exact)
+//   N(6-Z) alpha^{3/2}         error = alpha^{3/2} d[N(6-Z)]
+//   single_dislocation         N(6-Z) alpha^{3/2} <= regime_threshold
+
+#include <cstdint>
+#include <string>
+
+#include "kernel/material.hpp"
+#include "reduce/shear_run.hpp"
+
+namespace orowan::reduce {
+
+struct ReductionSettings {
+  double window_fraction = 0.2;   // final fraction of the recorded series averaged
+  double regime_threshold = 0.5;  // single dislocation: N(6-Z) alpha^{3/2} <= threshold
+};
+
+struct ReducedRun {
+  std::string id;
+  std::int64_t run_row = 0;
+  std::int64_t cells_x = 0, rows = 0;
+  double alpha = 0.0, shear_rate = 0.0, friction = 0.0, restitution = 0.0;
+  std::int64_t mobile_count = 0;
+
+  std::int64_t records = 0;         // recorded values in the series
+  std::int64_t window_records = 0;  // of which averaged
+  double window_start_strain = 0.0;
+
+  double sigma_xx = 0.0, sigma_xx_error = 0.0;  // [Pa]
+  double sigma_yy = 0.0, sigma_yy_error = 0.0;  // [Pa]
+  double sigma_xy = 0.0, sigma_xy_error = 0.0;  // [Pa]
+  std::int64_t sigma_yy_block_size = 0, sigma_xy_block_size = 0;
+  double mu_b = 0.0, mu_b_error = 0.0;
+  std::int64_t mu_b_block_size = 0;
+  bool mu_b_error_reliable = false;
+  double coordination_deficit = 0.0, coordination_deficit_error = 0.0;  // N (6 - Z)
+  std::int64_t coordination_deficit_block_size = 0;
+  double scaled_deficit = 0.0, scaled_deficit_error = 0.0;  // N (6 - Z) alpha^{3/2}
+  double inertial_number = 0.0, inertial_number_error = 0.0;
+  double dislocation_speed = 0.0;  // v_d [m/s]
+  double sound_speed = 0.0;        // v_s [m/s]
+  double velocity_ratio = 0.0;     // v_d / v_s
+  double kappa = 0.0;              // Tsuji kappa(e)
+  bool single_dislocation = false;
+  bool errors_reliable = false;    // every block-averaged error above is reliable
+
+  // Set by the fits (reduction.hpp), not by reduce_run:
+  bool in_plateau_fit = false;
+  bool in_empirical_fit = false;
+  double empirical_mu_b = 0.0;       // the fitted empirical model at this run's parameters
+  double empirical_rate_term = 0.0;  // its rate part c_0 kappa alpha^{1/2} x + c_1 x^3
+};
+
+// Throws std::invalid_argument if the series has fewer than 2 records or non-finite values.
+// A run whose steady sigma_yy is not positive (the crystal lost its confinement) gets NaN for
+// mu_b and I and is never in the single-dislocation regime.
+ReducedRun reduce_run(const ShearRun& run, const ShearSeries& series,
+                      const kernel::Material& material, const ReductionSettings& settings);
+
+}  // namespace orowan::reduce

@@ -1,0 +1,51 @@
+#pragma once
+// The reduction of a campaign: every done shear run reduced to its steady values
+// (reduced_run.hpp), the plateau and empirical fits over them, and the collapse quality of
+// v_d/v_s and of I. `orowan reduce` (app/reduce_command.cpp) = reduce_store + write_reduction
+// + write_csv + the figure script.
+
+#include <string>
+#include <vector>
+
+#include "reduce/collapse.hpp"
+#include "reduce/empirical_fit.hpp"
+#include "reduce/plateau_fit.hpp"
+#include "reduce/reduced_run.hpp"
+#include "reduce/store_reader.hpp"
+
+namespace orowan::reduce {
+
+struct ReductionOptions {
+  ReductionSettings settings;
+  PlateauSelection plateau;
+  int collapse_degree = 3;  // of the master curve in log x (collapse.hpp)
+};
+
+struct Reduction {
+  ReductionOptions options;
+  StoreRunCounts counts;
+  std::vector<ReducedRun> runs;
+  PlateauFit plateau;                      // over options.plateau
+  std::vector<PlateauFit> plateau_by_size_and_restitution;
+  EmpiricalFit empirical;                  // over the single-dislocation runs with mu_b > 0
+  // Over every run with mu_b > 0, grouped by (mu_p, e): alpha and size vary inside a group.
+  CollapseQuality collapse_velocity_ratio;  // x = v_d / v_s
+  CollapseQuality collapse_inertial;        // x = I
+};
+
+// The fits and collapse measures over already reduced runs; marks the runs used by each fit
+// and sets their empirical_mu_b / empirical_rate_term.
+Reduction fit_reduced_runs(std::vector<ReducedRun> runs, const ReductionOptions& options);
+
+// Reads the store at `path`, reduces every done shear run, then fit_reduced_runs.
+Reduction reduce_store(const std::string& path, const ReductionOptions& options);
+
+// Replaces /results/reduced in the store with the reduced table (one 1-D dataset per column,
+// reduced_columns.hpp) and records the settings, fits and collapse measures as attributes of
+// that group (docs/reduce.md).
+void write_reduction(const std::string& store_path, const Reduction& reduction);
+
+// The reduced table as CSV (header line of column names, one line per run).
+void write_csv(const std::string& path, const std::vector<ReducedRun>& runs);
+
+}  // namespace orowan::reduce

@@ -1,0 +1,138 @@
+#include "store_reader.hpp"
+
+#include <cstdint>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "engine/campaign/campaign.hpp"
+#include "engine/hdf5/dataset.hpp"
+#include "engine/hdf5/error.hpp"
+#include "engine/hdf5/object.hpp"
+#include "engine/hdf5/property_list.hpp"
+#include "engine/store/store_layout.hpp"
+
+namespace orowan::reduce {
+
+namespace layout = engine::store_layout;
+
+namespace {
+
+template <class T>
+std::vector<T> column(const hdf5::Group& table, const std::string& name, std::size_t rows,
+                      const std::string& store) {
+  if (!hdf5::exists(table, name))
+    throw std::runtime_error(
+        fmt::format("{}: {}/{} is missing (see docs/store.md)", store, layout::runs, name));
+  std::vector<T> values = hdf5::read_vector<T>(table, name);
+  if (values.size() != rows)
+    throw std::runtime_error(fmt::format("{}: {}/{} has {} rows, the run table {}", store,
+                                         layout::runs, name, values.size(), rows));
+  return values;
+}
+
+void require(const hdf5::File& file, const std::string& path, const std::string& store) {
+  if (!hdf5::exists(file, path))
+    throw std::runtime_error(fmt::format(
+        "{}: {} is missing: not an orowan store, or one written before its campaign started "
+        "(see docs/store.md)",
+        store, path));
+}
+
+}  // namespace
+
+StoreReader::StoreReader(const std::string& path)
+    : path_(path),
+      file_(hdf5::File::open(path, hdf5::File::Mode::read_only, hdf5::serial_file_access())) {
+  require(file_, layout::campaign_yaml, path);
+  require(file_, layout::runs, path);
+  require(file_, layout::series, path);
+
+  // The material is the campaign's: the store keeps the campaign file verbatim.
+  const std::string yaml = hdf5::Dataset::open(file_, layout::campaign_yaml).read_string();
+  material_ = engine::parse_campaign(yaml, path + ":" + layout::campaign_yaml).material;
+
+  const hdf5::Group table = hdf5::Group::open(file_, layout::runs);
+  const std::vector<std::string> ids = hdf5::Dataset::open(table, "id").read_strings();
+  const std::size_t rows = ids.size();
+  const auto kind = column<std::int64_t>(table, "kind", rows, path);
+  const auto cells_x = column<std::int64_t>(table, "N_x", rows, path);
+  const auto cell_rows = column<std::int64_t>(table, "N_y", rows, path);
+  const auto alpha = column<double>(table, "alpha", rows, path);
+  const auto shear_rate = column<double>(table, "shear_rate", rows, path);
+  const auto friction = column<double>(table, "friction", rows, path);
+  const auto restitution = column<double>(table, "restitution", rows, path);
+  const auto lattice_spacing = column<double>(table, "b", rows, path);
+  const auto dislocation_speed = column<double>(table, "v_d", rows, path);
+  const auto sound_speed = column<double>(table, "v_s", rows, path);
+  const auto mobile_count = column<std::int64_t>(table, "N", rows, path);
+  const auto status = column<std::int64_t>(table, "status", rows, path);
+  const auto series_length = column<std::int64_t>(table, "series_length", rows, path);
+
+  for (std::size_t row = 0; row < rows; ++row)
+    if (kind[row] == 0) ++counts_.relaxations;
+  for (std::size_t row = 0; row < rows; ++row) {
+    if (kind[row] == 0) continue;
+    if (row < counts_.relaxations)
+      throw std::runtime_error(fmt::format(
+          "{}: run table row {} is a shear run before the last relaxation (relaxations come "
+          "first, docs/store.md)",
+          path, row));
+    const std::size_t shear_row = row - counts_.relaxations;
+    lengths_.push_back(static_cast<std::size_t>(std::max<std::int64_t>(series_length[row], 0)));
+    switch (static_cast<layout::RunStatus>(status[row])) {
+      case layout::RunStatus::pending: ++counts_.shear_pending; continue;
+      case layout::RunStatus::running: ++counts_.shear_running; continue;
+      case layout::RunStatus::failed: ++counts_.shear_failed; continue;
+      case layout::RunStatus::done: ++counts_.shear_done; break;
+      default:
+        throw std::runtime_error(
+            fmt::format("{}: run table row {} has status {}: expected 0..3", path, row, status[row]));
+    }
+    if (lengths_.back() < 2) {
+      spdlog::warn("{}: run {} is done but recorded {} value(s): left out", path, ids[row],
+                   lengths_.back());
+      continue;
+    }
+    ShearRun run;
+    run.id = ids[row];
+    run.run_row = row;
+    run.shear_row = shear_row;
+    run.cells_x = static_cast<int>(cells_x[row]);
+    run.rows = static_cast<int>(cell_rows[row]);
+    run.alpha = alpha[row];
+    run.shear_rate = shear_rate[row];
+    run.friction = friction[row];
+    run.restitution = restitution[row];
+    run.lattice_spacing = lattice_spacing[row];
+    run.dislocation_speed = dislocation_speed[row];
+    run.sound_speed = sound_speed[row];
+    run.mobile_count = static_cast<long>(mobile_count[row]);
+    done_.push_back(run);
+  }
+}
+
+ShearSeries StoreReader::series(const ShearRun& run) const {
+  const hdf5::Group group = hdf5::Group::open(file_, layout::series);
+  const std::size_t length = lengths_.at(run.shear_row);
+  const auto row = [&](const char* name) {
+    const hdf5::Dataset dataset = hdf5::Dataset::open(group, name);
+    if (length > dataset.row_size())
+      throw std::runtime_error(fmt::format("{}: run {} claims {} records, {}/{} holds {}", path_,
+                                           run.id, length, layout::series, name,
+                                           dataset.row_size()));
+    std::vector<double> values = dataset.read_rows<double>(run.shear_row, 1);
+    values.resize(length);
+    return values;
+  };
+  ShearSeries series;
+  series.strain = row("strain");
+  series.sigma_xx = row("sigma_xx");
+  series.sigma_yy = row("sigma_yy");
+  series.sigma_xy = row("sigma_xy");
+  series.coordination_deficit = row("coordination_deficit");
+  return series;
+}
+
+}  // namespace orowan::reduce

@@ -1,0 +1,49 @@
+#!/bin/bash
+# SIGTERM, SIGINT and SIGUSR1: every worker checkpoints at its next step and the campaign exits
+# cleanly with exit code 3 (commands.hpp), keeping everything stored; running it again resumes
+# and ends with /results bit-identical to the uninterrupted campaign.
+#   serial (no mpirun): SIGTERM, then SIGINT to the process;
+#   3 ranks: SIGUSR1 to mpirun (which forwards it to every rank; what Slurm sends), then
+#            SIGTERM to every rank.
+# Usage: campaign_signal_resume_test.sh OROWAN MPIEXEC "MPIEXEC_FLAGS"
+OROWAN=$1 MPIEXEC=$2 MPIEXEC_FLAGS=$3
+source "$(dirname "$0")/campaign_test_lib.sh"
+campaign="$CAMPAIGNS/engine_small.yaml"
+
+run_ranks 2 "$campaign" --store reference.h5 >reference.log 2>&1 || { cat reference.log; fail "reference"; }
+
+done_before=0
+interrupt() {  # ranks, signal, target (job | ranks), runs done before the signal
+  local ranks=$1 signal=$2 target=$3 at_least=$4 code=0
+  touch started.marker
+  start_ranks "$ranks" "$campaign" --store signalled.h5 >signal.log 2>&1
+  wait_for 120 some_done_and_checkpointed signalled.h5 "$at_least" started.marker
+  done_before=$(count_runs signalled.h5 done)
+  if [[ $target == job ]]; then
+    kill -"$signal" "$JOB_PID"
+  else
+    # shellcheck disable=SC2046
+    kill -"$signal" $(pgrep -P "$JOB_PID")
+  fi
+  wait_job "$JOB_PID" || code=$?
+  [[ $code == 3 ]] || { cat signal.log; fail "SIG$signal to $target of $ranks rank(s): exit $code, expected 3"; }
+  grep -q "interrupted" signal.log || fail "no interruption message"
+  [[ ! -f signalled.h5.lock ]] || fail "a cleanly stopped campaign must release its lock"
+  local done_after
+  done_after=$(count_runs signalled.h5 done)
+  [[ $done_after -ge $done_before ]] || fail "runs stored before the signal were lost"
+  [[ $(count_runs signalled.h5 running) == 0 ]] || fail "runs left 'running' after a clean stop"
+  compgen -G "signalled.h5.checkpoints/*.h5" >/dev/null || [[ $done_after == 10 ]] ||
+    fail "no checkpoint of the interrupted runs"
+  echo "SIG$signal to $target of $ranks rank(s): exit 3, $done_after runs done, checkpoints kept"
+}
+
+interrupt 1 TERM job 2
+interrupt 1 INT job 3
+interrupt 3 USR1 job 5
+interrupt 3 TERM ranks 6
+run_ranks 2 "$campaign" --store signalled.h5 >resume.log 2>&1 || { cat resume.log; fail "resume"; }
+store_check signalled.h5 counts done=10 failed=0 pending=0 running=0
+store_check signalled.h5 complete-series
+compare_results reference.h5 signalled.h5
+echo "PASS"

@@ -1,0 +1,122 @@
+// Runs interrupted and resumed from their checkpoint files end bit-identical to runs that went
+// straight through (engine/farm/run_executor.hpp): the checkpoint stores every array of the
+// kernel's state exactly, and a shear run restores its relaxation's stored state.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "engine/campaign/campaign.hpp"
+#include "engine/campaign/run_plan.hpp"
+#include "engine/checkpoint/checkpoint_file.hpp"
+#include "engine/farm/run_executor.hpp"
+#include "kernel/simulation.hpp"
+#include "tiny_campaign_text.hpp"
+
+namespace orowan::engine {
+namespace {
+
+class RunExecutorTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = std::filesystem::temp_directory_path() /
+            ("orowan_executor_test_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(root_);
+  }
+  void TearDown() override { std::filesystem::remove_all(root_); }
+  std::string directory(const char* name) const { return (root_ / name).string(); }
+
+  const Campaign campaign_ = parse_campaign(testing::tiny_campaign_yaml(), "tiny.yaml");
+  const RunPlan plan_ = plan_runs(campaign_);
+  std::filesystem::path root_;
+};
+
+// Stops after `stop_after` steps of this job (never if 0).
+RunHooks stop_after(long steps) {
+  auto count = std::make_shared<long>(0);
+  return RunHooks{.stop_requested = [count, steps] { return steps > 0 && ++*count >= steps; }};
+}
+
+void expect_same_state(const ParticleState& a, const ParticleState& b) {
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_EQ(a.y, b.y);
+  EXPECT_EQ(a.vx, b.vx);
+  EXPECT_EQ(a.vy, b.vy);
+  EXPECT_EQ(a.omega, b.omega);
+  EXPECT_EQ(a.contacts, b.contacts);
+}
+
+TEST_F(RunExecutorTest, InterruptedRunsResumeBitForBit) {
+  // Frictional shear run (history, spins) from relaxation 0: plan order is rate, then mu_p.
+  std::size_t shear = plan_.relaxation_count;
+  while (plan_.runs[shear].shear.friction == 0.0 || plan_.runs[shear].relaxation_index != 0) {
+    ++shear;
+  }
+  const std::string straight = directory("straight"), resumed = directory("resumed");
+
+  const ExecutedRun relaxed_straight = execute_run(plan_, 0, straight, {});
+  ASSERT_EQ(relaxed_straight.outcome, RunOutcome::completed);
+  EXPECT_EQ(relaxed_straight.steps_done, 700);
+  const ExecutedRun first = execute_run(plan_, 0, resumed, stop_after(123));
+  ASSERT_EQ(first.outcome, RunOutcome::interrupted);
+  EXPECT_EQ(first.steps_done, 123);
+  EXPECT_TRUE(std::filesystem::exists(run_checkpoint_path(resumed, plan_.runs[0].id)));
+  const ExecutedRun relaxed_resumed = execute_run(plan_, 0, resumed, {});
+  ASSERT_EQ(relaxed_resumed.outcome, RunOutcome::completed);
+  EXPECT_EQ(relaxed_resumed.restarts, 1);
+  EXPECT_EQ(relaxed_resumed.steps_this_job, 700 - 123);
+  expect_same_state(relaxed_straight.state, relaxed_resumed.state);
+
+  const ExecutedRun shear_straight = execute_run(plan_, shear, straight, {});
+  ASSERT_EQ(shear_straight.outcome, RunOutcome::completed);
+  ASSERT_EQ(shear_straight.series.size(), 900u / 50u);
+  // Interrupted twice: inside the first checkpoint interval, then past a periodic checkpoint.
+  ASSERT_EQ(execute_run(plan_, shear, resumed, stop_after(77)).outcome, RunOutcome::interrupted);
+  const ExecutedRun second = execute_run(plan_, shear, resumed, stop_after(400));
+  ASSERT_EQ(second.outcome, RunOutcome::interrupted);
+  EXPECT_EQ(second.steps_done, 477);
+  const ExecutedRun shear_resumed = execute_run(plan_, shear, resumed, {});
+  ASSERT_EQ(shear_resumed.outcome, RunOutcome::completed);
+  EXPECT_EQ(shear_resumed.restarts, 2);
+  for (std::size_t k = 0; k < observable_count; ++k) {
+    EXPECT_EQ(shear_straight.series.columns[k], shear_resumed.series.columns[k])
+        << store_layout::observables[k];
+  }
+  expect_same_state(shear_straight.state, shear_resumed.state);
+}
+
+TEST_F(RunExecutorTest, ShearRunStartsFromTheStoredRelaxedState) {
+  // Reference: relaxation and shear in one Simulation, as `orowan simulate` runs them.
+  const std::size_t shear = plan_.relaxation_count;
+  const PlannedRun& run = plan_.runs[shear];
+  kernel::Simulation simulation(run.scene);
+  simulation.start_relaxation();
+  simulation.advance(plan_.runs[run.relaxation_index].steps, run.record_interval);
+  simulation.start_shear(run.shear);
+  std::vector<double> strain;
+  simulation.advance(run.steps, run.record_interval,
+                     [&](const kernel::Observables& o) { strain.push_back(o.strain); });
+
+  const std::string checkpoints = directory("checkpoints");
+  ASSERT_EQ(execute_run(plan_, run.relaxation_index, checkpoints, {}).outcome,
+            RunOutcome::completed);
+  EXPECT_TRUE(std::filesystem::exists(
+      relaxed_state_path(checkpoints, plan_.runs[run.relaxation_index].id)));
+  const ExecutedRun executed = execute_run(plan_, shear, checkpoints, {});
+  EXPECT_EQ(executed.series.columns[1], strain);
+  EXPECT_EQ(executed.state.x, simulation.particles().x);
+  EXPECT_EQ(executed.state.vx, simulation.particles().vx);
+}
+
+TEST_F(RunExecutorTest, MissingRelaxedStateIsAClearError) {
+  try {
+    execute_run(plan_, plan_.relaxation_count, directory("empty"), {});
+    FAIL() << "a shear run without its relaxed state must not start";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("relaxed state"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace orowan::engine

@@ -1,0 +1,184 @@
+// The store (engine/store/): created from a plan with every dataset up front, parameters and
+// derived quantities in the run table, row writes that read back exactly, and the copy that
+// extends a store by run id.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "engine/campaign/campaign.hpp"
+#include "engine/campaign/run_plan.hpp"
+#include "engine/hdf5/dataset.hpp"
+#include "engine/store/store.hpp"
+#include "engine/store/store_extension.hpp"
+#include "tiny_campaign_text.hpp"
+
+namespace orowan::engine {
+namespace {
+
+class StoreTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    directory_ = std::filesystem::temp_directory_path() /
+                 ("orowan_store_test_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(directory_);
+  }
+  void TearDown() override { std::filesystem::remove_all(directory_); }
+  std::string path(const char* name) const { return (directory_ / name).string(); }
+  std::filesystem::path directory_;
+};
+
+RecordedSeries some_series(std::size_t length, double offset) {
+  RecordedSeries series;
+  for (std::size_t i = 0; i < length; ++i) {
+    kernel::Observables o;
+    o.step = static_cast<long>(50 * (i + 1));
+    o.strain = offset + 0.001 * static_cast<double>(i);
+    o.sigma_yy = 1.0 / 3.0 + offset;
+    series.append(o);
+  }
+  return series;
+}
+
+ParticleState some_state(std::size_t particles, double offset) {
+  ParticleState state;
+  for (std::size_t i = 0; i < particles; ++i) {
+    state.x.push_back(offset + 1e-3 * static_cast<double>(i));
+    state.y.push_back(std::sqrt(2.0) * static_cast<double>(i));
+    state.vx.push_back(-1.0);
+    state.vy.push_back(0.5);
+    state.omega.push_back(0.0);
+    state.contacts.push_back(static_cast<std::int64_t>(i % 7));
+  }
+  return state;
+}
+
+TEST_F(StoreTest, CreatesEveryDatasetWithParametersAndDerivedQuantities) {
+  const Campaign campaign = parse_campaign(testing::tiny_campaign_yaml(), "tiny.yaml");
+  const RunPlan plan = plan_runs(campaign);
+  const std::string file = path("created.h5");
+  {
+    Store store = Store::create(MPI_COMM_WORLD, file, campaign, plan);
+    store.close();
+  }
+  const Store store = Store::open_serial(file);
+  EXPECT_EQ(store.campaign_name(), "engine_unit");
+  EXPECT_EQ(store.campaign_yaml(), campaign.source_text);
+  EXPECT_EQ(store.shape().relaxations, 2u);
+  EXPECT_EQ(store.shape().shear_runs, 8u);
+  EXPECT_EQ(store.shape().records, 900u / 50u);
+  // (8, 4) crystal: N = N_x N_y + N_y/2 = 34 mobile, walls N_x + N_x + 1 = 17 (bicrystal.hpp).
+  EXPECT_EQ(store.shape().max_particles, 51u);
+  EXPECT_NE(store.mpi_io_layer(), "");
+
+  const hdf5::File& h5 = store.file();
+  const auto ids = store.runs().ids();
+  for (std::size_t r = 0; r < plan.runs.size(); ++r) EXPECT_EQ(ids[r], plan.runs[r].id);
+  const auto N = hdf5::read_vector<std::int64_t>(h5, "/results/runs/N");
+  const auto L = hdf5::read_vector<double>(h5, "/results/runs/L");
+  const auto b = hdf5::read_vector<double>(h5, "/results/runs/b");
+  const auto v_d = hdf5::read_vector<double>(h5, "/results/runs/v_d");
+  const auto H = hdf5::read_vector<double>(h5, "/results/runs/H");
+  const auto rate = hdf5::read_vector<double>(h5, "/results/runs/shear_rate");
+  const auto kind = hdf5::read_vector<std::int8_t>(h5, "/results/runs/kind");
+  for (std::size_t r = 0; r < plan.runs.size(); ++r) {
+    EXPECT_EQ(N[r], 34);
+    EXPECT_DOUBLE_EQ(b[r], (1.0 - 0.05) * 1e-3) << "b = (1 - alpha) d";
+    EXPECT_DOUBLE_EQ(L[r], 8 * b[r]) << "L = N_x b";
+    EXPECT_DOUBLE_EQ(H[r], std::sqrt(3.0) * 5 * b[r] / 2) << "H = sqrt(3) (N_y + 1) b / 2";
+    EXPECT_DOUBLE_EQ(v_d[r], L[r] * H[r] * rate[r] / b[r]) << "v_d = L H rate / b";
+    EXPECT_EQ(kind[r], r < 2 ? 0 : 1);
+  }
+  for (const RunRecord& record : store.runs().records()) {
+    EXPECT_EQ(record.status, RunStatus::pending);
+    EXPECT_EQ(record.failure_step, -1);
+  }
+  const auto strain = hdf5::Dataset::open(h5, "/results/series/strain").read<double>();
+  EXPECT_EQ(strain.size(), 8u * 18u);
+  for (const double value : strain) EXPECT_TRUE(std::isnan(value)) << "unwritten is NaN";
+}
+
+TEST_F(StoreTest, RowsWrittenByRunReadBackAndSurviveExtension) {
+  const Campaign campaign = parse_campaign(testing::tiny_campaign_yaml(), "tiny.yaml");
+  const RunPlan plan = plan_runs(campaign);
+  const std::string old_file = path("old.h5");
+  {
+    Store store = Store::create(MPI_COMM_WORLD, old_file, campaign, plan);
+    RunRecord done;
+    done.status = RunStatus::done;
+    done.steps_done = 700;
+    done.stop_reason = "completed";
+    store.runs().write_record(0, done);
+    store.relaxed().write(0, some_state(51, 0.25));
+    store.runs().write_record(
+        3, RunRecord{.status = RunStatus::failed, .steps_done = 450, .failure_step = 450,
+                     .failure_reason = "overlap 0.31 d exceeds the physical bound 0.25 d",
+                     .stop_reason = "failed", .series_length = 9});
+    store.series().write(1, some_series(9, 0.5));
+    store.final_states().write(1, some_state(51, 0.75));
+    ProvenanceRecord provenance;
+    provenance.host = "node7";
+    provenance.rank = 2;
+    provenance.wall_seconds = 1.5;
+    store.runs().write_provenance(3, provenance);
+    store.close();
+  }
+  const Campaign extended =
+      parse_campaign(testing::tiny_campaign_yaml("[1, 2, 3]"), "tiny_extended.yaml");
+  const RunPlan extended_plan = plan_runs(extended);
+  ASSERT_EQ(extended_plan.runs.size(), 14u);
+  const std::string new_file = path("new.h5");
+  {
+    Store fresh = Store::create(MPI_COMM_WORLD, new_file, extended, extended_plan);
+    const Store old = Store::open_serial(old_file);
+    EXPECT_EQ(copy_runs(old, fresh, extended_plan), 10u) << "every old run is in the new plan";
+    fresh.close();
+  }
+  const Store store = Store::open_serial(new_file);
+  const auto ids = store.runs().ids();
+  const auto records = store.runs().records();
+  const auto row_of = [&](const std::string& id) {
+    return static_cast<std::size_t>(std::find(ids.begin(), ids.end(), id) - ids.begin());
+  };
+  const std::size_t relaxation = row_of(plan.runs[0].id);
+  EXPECT_EQ(records[relaxation].status, RunStatus::done);
+  const ParticleState relaxed = store.relaxed().read(relaxation, 51);
+  EXPECT_EQ(relaxed.x, some_state(51, 0.25).x);
+  EXPECT_EQ(relaxed.contacts, some_state(51, 0.25).contacts);
+
+  const std::size_t failed = row_of(plan.runs[3].id);
+  EXPECT_EQ(records[failed].status, RunStatus::failed);
+  EXPECT_EQ(records[failed].failure_step, 450);
+  EXPECT_EQ(records[failed].failure_reason, "overlap 0.31 d exceeds the physical bound 0.25 d");
+  const std::size_t shear_row = failed - extended_plan.relaxation_count;
+  const RecordedSeries series = store.series().read(shear_row, 18);
+  const RecordedSeries expected = some_series(9, 0.5);
+  for (std::size_t k = 0; k < observable_count; ++k) {
+    for (std::size_t i = 0; i < 9; ++i) EXPECT_EQ(series.columns[k][i], expected.columns[k][i]);
+    for (std::size_t i = 9; i < 18; ++i) EXPECT_TRUE(std::isnan(series.columns[k][i]));
+  }
+  EXPECT_EQ(store.final_states().read(shear_row, 51).y, some_state(51, 0.75).y);
+  EXPECT_EQ(store.runs().provenance()[failed].host, "node7");
+
+  std::size_t pending = 0;
+  for (const RunRecord& record : records) pending += record.status == RunStatus::pending;
+  EXPECT_EQ(pending, 12u) << "the 4 new runs and the 8 untouched old ones";
+}
+
+TEST_F(StoreTest, RefusesFilesThatAreNotStores) {
+  const std::string file = path("other.h5");
+  {
+    hdf5::File other = hdf5::File::create(file, hdf5::serial_file_access());
+    hdf5::write_attribute(other, "format", std::string("something-else"));
+  }
+  EXPECT_THROW(Store::open_serial(file), StoreError);
+  std::ofstream(path("garbage.h5")) << "not HDF5 at all";
+  EXPECT_THROW(Store::open_serial(path("garbage.h5")), StoreError);
+}
+
+}  // namespace
+}  // namespace orowan::engine
