@@ -40,6 +40,7 @@ std::string beside_store(const std::string& store, const std::string& suffix) {
 }
 
 int reduce(const ReduceArguments& arguments) {
+  const hdf5::ErrorStackSilencer silencer;  // the exceptions carry HDF5's message
   reduce::ReductionOptions options;
   options.settings.window_fraction = arguments.window;
   options.settings.regime_threshold = arguments.regime_threshold;
@@ -100,7 +101,14 @@ void add_reduce_command(CLI::App& app, int& exit_code) {
   command->add_option("--window", arguments->window,
                       "final fraction of each recorded series averaged for steady values")
       ->capture_default_str()
-      ->check(CLI::Range(1e-9, 1.0));
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            double value = 0.0;
+            const bool number = CLI::detail::lexical_cast(text, value);
+            return number && value > 0.0 && value <= 1.0 ? std::string()
+                                                         : std::string("must be in (0, 1]");
+          },
+          "in (0, 1]"));
   command->add_option("--regime-threshold", arguments->regime_threshold,
                       "single-dislocation regime: N(6-Z) alpha^{3/2} <= this")
       ->capture_default_str()

@@ -15,6 +15,7 @@
 #include "app/commands.hpp"
 #include "engine/campaign/campaign.hpp"
 #include "engine/farm/campaign_runner.hpp"
+#include "engine/farm/stop_signals.hpp"
 #include "engine/mpi/environment.hpp"
 #include "engine/store/lock_file.hpp"
 #include "engine/store/store.hpp"
@@ -23,6 +24,9 @@ namespace orowan::app {
 namespace {
 
 int run(const engine::CampaignRunOptions& options) {
+  // Installed for the whole command: a stop signal arriving while MPI starts or finalises, or
+  // after the last run, is noted instead of killing the process.
+  const engine::StopSignals stop_signals;
   const orowan::mpi::Environment mpi_environment;
   int rank = 0, ranks = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);

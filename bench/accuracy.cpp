@@ -10,7 +10,8 @@
 //      deviation from the dt_0/2 run in units of the combined error, particle-steps/s and
 //      core-seconds per unit strain; the error of mu_b against run length (final 20% and 50%)
 //      with a fitted power law;
-//   5. print the tables, write accuracy_*.csv into --output-dir and plot them there
+//   5. print the tables, write accuracy_*.csv (and the series at dt_0) into --output-dir and plot
+//   them there
 //      (bench/accuracy_plot.py: accuracy.png, accuracy.pdf).
 
 #include <fmt/format.h>
@@ -83,12 +84,12 @@ ShearRun run_shear(const AccuracyPlan& plan, const Simulation& relaxed, const Ke
   row.time_step = scene.time_step;
   row.record_interval =
       orowan::bench::record_interval(plan, shear_case.shear_rate, scene.time_step);
-  const long steps = orowan::bench::shear_steps(plan, shear_case.shear_rate, scene.time_step,
-                                                strain);
+  const long steps =
+      orowan::bench::shear_steps(plan, shear_case.shear_rate, scene.time_step, strain);
   ShearSeries& series = run.series;
   const auto records = static_cast<std::size_t>(steps / row.record_interval);
-  for (std::vector<double>* column : {&series.strain, &series.sigma_yy, &series.minus_sigma_xy,
-                                      &series.coordination_deficit})
+  for (std::vector<double>* column :
+       {&series.strain, &series.sigma_yy, &series.minus_sigma_xy, &series.coordination_deficit})
     column->reserve(records);
 
   const auto wall_start = std::chrono::steady_clock::now();
@@ -118,10 +119,11 @@ ShearRun run_shear(const AccuracyPlan& plan, const Simulation& relaxed, const Ke
                  orowan::bench::case_title(shear_case), multiplier, path.name, row.failure->step,
                  row.failure_strain, row.failure->reason);
   } else {
-    spdlog::info("{} m={} ({}): {} steps to strain {:.3g} in {:.1f} CPU-s ({:.1f} s wall), "
-                 "{:.3g} particle-steps/s",
-                 orowan::bench::case_title(shear_case), multiplier, path.name, row.steps,
-                 strain_done, row.cpu_seconds, row.wall_seconds, row.particle_steps_per_second);
+    spdlog::info(
+        "{} m={} ({}): {} steps to strain {:.3g} in {:.1f} CPU-s ({:.1f} s wall), "
+        "{:.3g} particle-steps/s",
+        orowan::bench::case_title(shear_case), multiplier, path.name, row.steps, strain_done,
+        row.cpu_seconds, row.wall_seconds, row.particle_steps_per_second);
   }
   return run;
 }
@@ -132,7 +134,7 @@ bool same_case(const ShearCase& a, const ShearCase& b) {
 
 // Steady values over the sweep strain, deviations from each case's reference run, speed-ups.
 void derive_report_columns(const AccuracyPlan& plan, std::vector<ShearRun>& runs) {
-  const std::string& reference_path = orowan::bench::kernel_paths().front().name;
+  const std::string reference_path = orowan::bench::kernel_paths().front().name;
   for (ShearRun& run : runs) {
     AccuracyRow& row = run.row;
     row.is_reference = row.path == reference_path && row.multiplier == plan.reference_multiplier;
@@ -152,8 +154,8 @@ void derive_report_columns(const AccuracyPlan& plan, std::vector<ShearRun>& runs
         row.deviation_stress_ratio =
             deviation_in_errors(row.steady->stress_ratio, o.steady->stress_ratio);
         row.deviation_sigma_yy = deviation_in_errors(row.steady->sigma_yy, o.steady->sigma_yy);
-        row.deviation_coordination_deficit = deviation_in_errors(
-            row.steady->coordination_deficit, o.steady->coordination_deficit);
+        row.deviation_coordination_deficit =
+            deviation_in_errors(row.steady->coordination_deficit, o.steady->coordination_deficit);
       }
       if (row.path != reference_path && o.multiplier == row.multiplier && !o.failure &&
           !row.failure && row.core_seconds_per_strain > 0.0)
@@ -164,7 +166,7 @@ void derive_report_columns(const AccuracyPlan& plan, std::vector<ShearRun>& runs
 
 std::vector<RunLengthCase> run_length_cases(const AccuracyPlan& plan,
                                             const std::vector<ShearRun>& runs) {
-  const std::string& reference_path = orowan::bench::kernel_paths().front().name;
+  const std::string reference_path = orowan::bench::kernel_paths().front().name;
   const double fractions[] = {plan.steady_fraction, plan.wide_fraction};
   std::vector<RunLengthCase> cases;
   for (const ShearRun& run : runs) {
@@ -192,9 +194,8 @@ std::vector<RunLengthCase> run_length_cases(const AccuracyPlan& plan,
 void plot(const std::string& directory) {
   const char* python = std::getenv("OROWAN_PYTHON");
   const char* script = std::getenv("OROWAN_ACCURACY_PLOT");
-  const std::vector<std::string> command = {python ? python : OROWAN_PYTHON,
-                                            script ? script : OROWAN_ACCURACY_PLOT_SCRIPT,
-                                            directory};
+  const std::vector<std::string> command = {
+      python ? python : OROWAN_PYTHON, script ? script : OROWAN_ACCURACY_PLOT_SCRIPT, directory};
   const int status = orowan::reduce::run_program(command);
   if (status != 0) {
     spdlog::warn("plot failed (exit status {}); rerun: {} {} {}", status, command[0], command[1],
@@ -282,12 +283,19 @@ int report(const Options& options) {
   const std::filesystem::path directory(options.output_directory);
   std::filesystem::create_directories(directory);
   orowan::bench::write_runs_csv((directory / "accuracy_runs.csv").string(), rows);
-  orowan::bench::write_run_length_csv((directory / "accuracy_run_length.csv").string(),
-                                      run_length);
+  orowan::bench::write_run_length_csv((directory / "accuracy_run_length.csv").string(), run_length);
   orowan::bench::write_exponents_csv((directory / "accuracy_exponents.csv").string(), plan,
                                      run_length);
-  spdlog::info("tables: {}/accuracy_runs.csv, accuracy_run_length.csv, accuracy_exponents.csv",
-               directory.string());
+  std::vector<std::pair<ShearCase, const ShearSeries*>> default_series;
+  for (const ShearRun& run : runs) {
+    if (run.row.path == paths.front().name && run.row.multiplier == plan.default_multiplier)
+      default_series.emplace_back(run.row.shear_case, &run.series);
+  }
+  orowan::bench::write_series_csv((directory / "accuracy_series.csv").string(), default_series);
+  spdlog::info(
+      "tables: {}/accuracy_runs.csv, accuracy_run_length.csv, accuracy_exponents.csv, "
+      "accuracy_series.csv",
+      directory.string());
   if (options.plot) plot(directory.string());
   return 0;
 }

@@ -24,10 +24,10 @@
 namespace orowan::bench {
 
 struct KernelPath {
-  std::string name;         // as given to --paths and written to the CSV
-  std::string description;  // one line for the table
-  std::function<bool(const ShearCase&)> applies_to;          // cases where it differs at all
-  std::function<void(kernel::Simulation&)> configure;        // called before start_shear
+  std::string name;                                    // as given to --paths and written to the CSV
+  std::string description;                             // one line for the table
+  std::function<bool(const ShearCase&)> applies_to;    // cases where it differs at all
+  std::function<void(kernel::Simulation&)> configure;  // called before start_shear
 };
 
 inline std::vector<KernelPath> kernel_paths() {

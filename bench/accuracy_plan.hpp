@@ -16,18 +16,24 @@
 // 5, 6, ... until the run of a case fails (the kernel's blow-up detector), at most
 // max_multiplier. Velocity Verlet on the pre-compressed lattice is linearly stable below
 // t_c / 2.72 (kernel/stability.hpp), m ~ 5.6 here: the budget assumes the first m above that
-// fails at once (a blow-up grows exponentially, within a few hundred steps).
+// fails at once (a blow-up grows exponentially, within a few hundred steps). Frictional runs
+// fail earlier (m = 4 in quick checks; bench/accuracy.md, "What to expect"), which the budget
+// does not count on.
 //
 // Run length: each run shears to the same strain, so that every run holds the same number of
 // dislocation passes. One pass slips the crystal by b, a strain of b/H = 0.028 at N_y = 40,
 // whatever the rate (engine/campaign/dislocation_speeds.hpp: t_pass = b / (H shear_rate)).
-// The default 1.2 of strain is ~43 passes per run and ~8.5 in the final 20% window that the
-// steady values average; the run at dt_0 goes on to 2.4 (~85 passes) for the run-length study
-// (its first 1.2 is its row of the time-step table). Steps per unit strain are 1/(rate dt):
-// 3.7e5 at rate 0.3 and dt_0, so the slow rate and the reference dt_0/2 dominate the cost.
+// The default 1.5 of strain is ~53 passes per run and ~10.6 in the final 20% window that the
+// steady values average (the start-up transient of mu_b lasts ~0.05 of strain, 2 passes, in
+// quick checks); the run at dt_0 goes on to 3 (~106 passes) for the run-length study, its
+// first 1.5 being its row of the time-step table. Steps per unit strain are 1/(rate dt): 3.7e5
+// at rate 0.3 and dt_0, so the slow rate and the reference dt_0/2 dominate the cost: ~31 min
+// on one core at 4e7 / 1.3e7 particle-steps/s (frictionless / frictional), the kernel's speeds
+// when this report was designed; the budget printed up front uses the cost model's current
+// calibration.
 //
 // Records: one every `record_strain` of strain at every rate and dt (the same sampling of the
-// same physical series for all), 1000 per unit strain: ~240 records in a 20% window of a
+// same physical series for all), 1000 per unit strain: 300 records in a 20% window of a
 // sweep run, every 112 steps at rate 1 and dt_0, every 22 at rate 1 and 5 dt_0 (a recording
 // step also sums the virial and contacts: a few per cent of the speed at the largest dt).
 //
@@ -60,12 +66,12 @@ struct AccuracyPlan {
   double reference_multiplier = 0.5;  // the smallest: the relaxation's dt and the reference
   double default_multiplier = 1.0;    // dt_0: its run is extended for the run-length study
   double relaxation_time = 0.89;      // [s] at mu_p = 0 (the dislocation forms within ~0.1 s)
-  double sweep_strain = 1.2;          // strain of every run of the time-step sweep
-  double run_length_strain = 2.4;     // strain of the run at dt_0 (run-length study)
+  double sweep_strain = 1.5;          // strain of every run of the time-step sweep
+  double run_length_strain = 3.0;     // strain of the run at dt_0 (run-length study)
   double record_strain = 1e-3;        // strain between records
   double steady_fraction = 0.2;       // final window of the steady values
   double wide_fraction = 0.5;         // the alternative window of the run-length study
-  int run_length_halvings = 4;        // run lengths L, L/2, ... L/2^halvings
+  int run_length_halvings = 5;        // run lengths L, L/2, ... L/2^halvings
 
   // The same plan with every length multiplied by `scale` (0 < scale <= 1 for a quick check).
   AccuracyPlan scaled(double scale) const {
@@ -100,7 +106,8 @@ inline long shear_steps(const AccuracyPlan& plan, double shear_rate, double time
 }
 
 inline long relaxation_steps(const AccuracyPlan& plan) {
-  return std::max(1L, std::lround(plan.relaxation_time / plan.time_step(plan.reference_multiplier)));
+  return std::max(1L,
+                  std::lround(plan.relaxation_time / plan.time_step(plan.reference_multiplier)));
 }
 
 // Largest multiplier of dt_0 at which velocity Verlet is linearly stable on the crystal at its
@@ -141,12 +148,11 @@ struct AccuracyBudget {
 // for each of `extra_runs` (the other kernel paths; costed at the frictional speed, the slower
 // one, since a path may not take the frictionless fast path), at the calibrated speeds of
 // engine/campaign/cost_model.hpp.
-inline AccuracyBudget accuracy_budget(const AccuracyPlan& plan,
-                                      const std::vector<ShearCase>& extra_runs = {},
-                                      const engine::KernelSpeed& speed =
-                                          engine::calibrated_kernel_speed) {
-  const double particles = static_cast<double>(
-      engine::particle_count(plan.scene.shape, plan.scene.material));
+inline AccuracyBudget accuracy_budget(
+    const AccuracyPlan& plan, const std::vector<ShearCase>& extra_runs = {},
+    const engine::KernelSpeed& speed = engine::calibrated_kernel_speed) {
+  const double particles =
+      static_cast<double>(engine::particle_count(plan.scene.shape, plan.scene.material));
   AccuracyBudget budget;
   budget.relaxation_steps = relaxation_steps(plan);
   budget.relaxation_core_seconds = engine::core_seconds(

@@ -2,14 +2,18 @@
 """Plots the speed-against-error report written by the `accuracy` benchmark.
 
 Usage: accuracy_plot.py DIRECTORY
-Reads DIRECTORY/accuracy_runs.csv, accuracy_run_length.csv and accuracy_exponents.csv and
+Reads DIRECTORY/accuracy_runs.csv, accuracy_run_length.csv, accuracy_exponents.csv and
+accuracy_series.csv and
 writes DIRECTORY/accuracy.png and accuracy.pdf (bench/accuracy.md explains the panels):
   (a) steady mu_b against the time step, with its statistical error;
   (b) deviation from the dt_0/2 reference in units of the combined statistical error, for
       mu_b, sigma_yy and N(6-Z) (the band is +-2);
   (c) core-seconds per unit strain (and particle-steps per second) against the time step;
   (d) relative error of mu_b against the strain of the run at dt_0, final 20% and 50% windows,
-      with the fitted power laws.
+      with the fitted power laws;
+  (e), (f) the recorded -sigma_xy/sigma_yy and N(6-Z) of the run at dt_0 against strain, with
+      a moving average over 2% of the run and the final 20% of the sweep strain shaded
+      (from accuracy_series.csv).
 Runs of other kernel paths appear as open symbols at their time step; a time step whose run
 blew up is marked by a cross on the axis.
 Needs matplotlib and numpy (Debian: python3-matplotlib, python3-numpy for /usr/bin/python3).
@@ -75,7 +79,8 @@ def plot_steady_against_time_step(axis, runs, colours):
 
 
 def plot_deviations(axis, runs, colours):
-    observables = [("mu_b_deviation", "o", r"$\mu_b$"), ("sigma_yy_deviation", "^", r"$\sigma_{yy}$"),
+    observables = [("mu_b_deviation", "o", r"$\mu_b$"),
+                   ("sigma_yy_deviation", "^", r"$\sigma_{yy}$"),
                    ("coordination_deficit_deviation", "v", r"$N(6-Z)$")]
     axis.axhspan(-2, 2, color="0.9")
     for key, rows in by_case(runs).items():
@@ -90,9 +95,10 @@ def plot_deviations(axis, runs, colours):
     for column, marker, name in observables:  # legend of the symbols only
         axis.plot([], [], marker=marker, color="black", linestyle="none", label=name)
     axis.axhline(0, color="black", linewidth=0.5)
+    axis.set_yscale("symlog", linthresh=2.0)  # linear within the +-2 band, log beyond
     axis.set_xlabel("time step dt [s]")
     axis.set_ylabel(r"$(x - x_{\rm ref}) / \sqrt{\epsilon^2 + \epsilon_{\rm ref}^2}$")
-    axis.set_title("(b) deviation from dt$_0$/2 in statistical errors")
+    axis.set_title("(b) deviation from dt$_0$/2 in statistical errors (band: $\\pm$2)")
     axis.legend(fontsize=7)
 
 
@@ -155,6 +161,37 @@ def plot_run_length(axis, run_length, exponents, colours):
     axis.legend(fontsize=6)
 
 
+def sweep_window(runs):
+    """(start, end) strain of the final 20% window of the sweep runs, from the reference row."""
+    for r in runs:
+        if r["is_reference"] == "1" and r["status"] == "ok" and r["window_strain"]:
+            end = number(r["run_strain"])
+            return end - number(r["window_strain"]), end
+    return None
+
+
+def plot_series(axis, series, runs, colours, column, label, title):
+    window = sweep_window(runs)
+    if window:
+        axis.axvspan(*window, color="0.9", label="final 20% of a sweep run")
+    for key, rows in by_case(series).items():
+        strain = [number(r["strain"]) for r in rows]
+        values = [number(r[column]) for r in rows]
+        axis.plot(strain, values, color=colours[key], linewidth=0.4, alpha=0.5)
+        # Moving average over 2% of the run: the slow part of the signal (transient, drift).
+        width = max(1, len(values) // 50)
+        cumulative = [0.0]
+        for v in values:
+            cumulative.append(cumulative[-1] + v)
+        smooth = [(cumulative[i + 1] - cumulative[max(0, i + 1 - width)]) / min(i + 1, width)
+                  for i in range(len(values))]
+        axis.plot(strain, smooth, color=colours[key], linewidth=1.2, label=case_label(key))
+    axis.set_xlabel("strain (run at dt$_0$)")
+    axis.set_ylabel(label)
+    axis.set_title(title)
+    axis.legend(fontsize=6)
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit("usage: accuracy_plot.py DIRECTORY (holding accuracy_runs.csv etc.)")
@@ -162,11 +199,12 @@ def main():
     runs = read_csv(directory / "accuracy_runs.csv")
     run_length = read_csv(directory / "accuracy_run_length.csv")
     exponents = read_csv(directory / "accuracy_exponents.csv")
+    series = read_csv(directory / "accuracy_series.csv")
     keys = sorted(by_case(runs))
     palette = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     colours = {key: palette[i % len(palette)] for i, key in enumerate(keys)}
 
-    figure, axes = plt.subplots(2, 2, figsize=(13, 9.5))
+    figure, axes = plt.subplots(2, 3, figsize=(19, 10))
     plot_steady_against_time_step(axes[0][0], runs, colours)
     plot_deviations(axes[0][1], runs, colours)
     plot_speed(axes[1][0], runs, colours)
@@ -175,6 +213,15 @@ def main():
     else:
         axes[1][1].text(0.5, 0.5, "no run at dt$_0$ completed", ha="center",
                         transform=axes[1][1].transAxes)
+    for axis, column, label, title in (
+            (axes[0][2], "stress_ratio", r"$-\sigma_{xy}/\sigma_{yy}$ (thin) and moving average",
+             "(e) stress ratio series"),
+            (axes[1][2], "coordination_deficit", "N(6-Z) (thin) and moving average",
+             "(f) contact deficit series")):
+        if series:
+            plot_series(axis, series, runs, colours, column, label, title)
+        else:
+            axis.text(0.5, 0.5, "no series recorded", ha="center", transform=axis.transAxes)
     figure.suptitle("Speed against error (bench/accuracy.md): reference bicrystal relaxed once at "
                     "dt$_0$/2, sheared at every dt")
     figure.tight_layout()

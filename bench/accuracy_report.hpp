@@ -6,15 +6,17 @@
 //   accuracy_run_length.csv  the run-length study: mu_b and its error over the final 20% and
 //                            50% of the first L/16 .. L of the run at dt_0
 //   accuracy_exponents.csv   the fitted error ~ strain^p law of each case and window
+//   accuracy_series.csv      the recorded series of the run at dt_0 of each case (to see the
+//                            transient and the fluctuations the windows average)
 
 #include <fmt/format.h>
 
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bench/accuracy_plan.hpp"
@@ -33,7 +35,7 @@ struct AccuracyRow {
   long record_interval = 0;
   std::optional<kernel::Failure> failure;
   double failure_strain = 0.0;
-  bool is_reference = false;  // the dt/2 run of the reference path
+  bool is_reference = false;           // the dt/2 run of the reference path
   std::optional<SteadyValues> steady;  // over the final window of the sweep strain
   double run_strain = 0.0;             // strain of the prefix the steady values come from
   std::size_t records = 0;             // records in that prefix
@@ -51,8 +53,8 @@ struct AccuracyRow {
 struct RunLengthCase {
   ShearCase shear_case;
   std::vector<RunLengthPoint> points;
-  PowerLaw narrow;  // error ~ strain^p, final 20% (steady_fraction)
-  PowerLaw wide;    // final 50% (wide_fraction)
+  PowerLaw narrow;                               // error ~ strain^p, final 20% (steady_fraction)
+  PowerLaw wide;                                 // final 50% (wide_fraction)
   double strain_for_two_percent = std::nan("");  // from the full run's narrow-window error
 };
 
@@ -96,17 +98,19 @@ inline void print_budget(const AccuracyPlan& plan, const AccuracyBudget& budget,
   const kernel::BicrystalGeometry geometry =
       kernel::bicrystal_geometry(plan.scene.shape, plan.scene.material);
   const double pass_strain = geometry.lattice_spacing / geometry.box.height;
-  fmt::print("Budget (scale {}; {} particles; speeds {:.2g} / {:.2g} particle-steps/s per core "
-             "without / with friction, engine/campaign/cost_model.hpp)\n",
-             scale, particles, engine::calibrated_kernel_speed.frictionless,
-             engine::calibrated_kernel_speed.frictional);
+  fmt::print(
+      "Budget (scale {}; {} particles; speeds {:.2g} / {:.2g} particle-steps/s per core "
+      "without / with friction, engine/campaign/cost_model.hpp)\n",
+      scale, particles, engine::calibrated_kernel_speed.frictionless,
+      engine::calibrated_kernel_speed.frictional);
   fmt::print("  relaxation: {} steps at dt = {:.3g} s ({:.3g} s, mu_p = 0), ~{:.0f} core-s\n",
              budget.relaxation_steps, plan.time_step(plan.reference_multiplier),
              plan.relaxation_time, budget.relaxation_core_seconds);
-  fmt::print("  shear: {:.3g} strain per run ({:.1f} dislocation passes of strain b/H = {:.4f}), "
-             "{:.3g} at dt_0 for the run-length study; a record every {:.3g} strain\n",
-             plan.sweep_strain, plan.sweep_strain / pass_strain, pass_strain,
-             plan.run_length_strain, plan.record_strain);
+  fmt::print(
+      "  shear: {:.3g} strain per run ({:.1f} dislocation passes of strain b/H = {:.4f}), "
+      "{:.3g} at dt_0 for the run-length study; a record every {:.3g} strain\n",
+      plan.sweep_strain, plan.sweep_strain / pass_strain, pass_strain, plan.run_length_strain,
+      plan.record_strain);
   fmt::print("  time steps m dt_0, dt_0 = {:.3g} s: m = ", dt0);
   for (const double m : plan.multipliers) fmt::print("{} ", m);
   fmt::print("then +1 until a run fails (at most {}); linear stability bound m = {:.2f}\n",
@@ -115,28 +119,28 @@ inline void print_budget(const AccuracyPlan& plan, const AccuracyBudget& budget,
              "core-s");
   for (const PlannedShearRun& run : budget.runs) {
     fmt::print("  {:>8} {:>6} {:>6} {:>8.3g} {:>12} {:>9.0f}\n", run.shear_case.shear_rate,
-               run.shear_case.friction, run.multiplier, run.strain, run.steps,
-               run.core_seconds);
+               run.shear_case.friction, run.multiplier, run.strain, run.steps, run.core_seconds);
   }
-  fmt::print("  total ~{:.0f} core-s = {:.1f} min on one idle core (runs above the stability "
-             "bound are expected to fail within a few hundred steps)\n\n",
-             budget.total_core_seconds, budget.total_core_seconds / 60.0);
+  fmt::print(
+      "  total ~{:.0f} core-s = {:.1f} min on one idle core (runs above the stability "
+      "bound are expected to fail within a few hundred steps)\n\n",
+      budget.total_core_seconds, budget.total_core_seconds / 60.0);
 }
 
 inline void print_time_step_table(const AccuracyPlan& plan, const std::vector<AccuracyRow>& rows) {
-  fmt::print("Speed against error: ({},{}) alpha {} e {}; steady values over the final {:.0f}% of "
-             "{:.3g} strain per run; dev = (x - x_ref) / sqrt(err^2 + err_ref^2), ref = the "
-             "dt_0/2 run; core-s from the CPU time of the run\n",
-             plan.scene.shape.cells_x, plan.scene.shape.rows, plan.scene.shape.alpha,
-             plan.scene.restitution, 100.0 * plan.steady_fraction, plan.sweep_strain);
+  fmt::print(
+      "Speed against error: ({},{}) alpha {} e {}; steady values over the final {:.0f}% of "
+      "{:.3g} strain per run; dev = (x - x_ref) / sqrt(err^2 + err_ref^2), ref = the "
+      "dt_0/2 run; core-s from the CPU time of the run\n",
+      plan.scene.shape.cells_x, plan.scene.shape.rows, plan.scene.shape.alpha,
+      plan.scene.restitution, 100.0 * plan.steady_fraction, plan.sweep_strain);
   for (const ShearCase& c : plan.cases) {
     fmt::print("\n{}\n", case_title(c));
     fmt::print("  {:<12} {:>5} {:>9} {:>24} {:>6} {:>24} {:>6} {:>20} {:>6} {:>9} {:>13} {:>7}\n",
                "path", "m", "dt [s]", "mu_b", "dev", "sigma_yy [Pa]", "dev", "N(6-Z)", "dev",
                "p-steps/s", "core-s/strain", "speedup");
     for (const AccuracyRow& r : rows) {
-      if (r.shear_case.shear_rate != c.shear_rate || r.shear_case.friction != c.friction)
-        continue;
+      if (r.shear_case.shear_rate != c.shear_rate || r.shear_case.friction != c.friction) continue;
       const std::string head =
           fmt::format("  {:<12} {:>5} {:>9.3g}", r.path, r.multiplier, r.time_step);
       if (r.failure) {
@@ -160,15 +164,17 @@ inline void print_time_step_table(const AccuracyPlan& plan, const std::vector<Ac
                  std::isnan(r.speed_up) ? std::string("-") : fmt::format("{:.2f}", r.speed_up));
     }
   }
-  fmt::print("\n  * series too short for a reliable block-averaged error (the value shown is the "
-             "largest blocking estimate, in practice a lower bound)\n\n");
+  fmt::print(
+      "\n  * series too short for a reliable block-averaged error (the value shown is the "
+      "largest blocking estimate, in practice a lower bound)\n\n");
 }
 
 inline void print_run_length_table(const AccuracyPlan& plan,
                                    const std::vector<RunLengthCase>& cases) {
-  fmt::print("Run length and averaging window at dt_0 (reference path): error of mu_b over the "
-             "final {:.0f}% and {:.0f}% of the first L/2^k of the run\n",
-             100.0 * plan.steady_fraction, 100.0 * plan.wide_fraction);
+  fmt::print(
+      "Run length and averaging window at dt_0 (reference path): error of mu_b over the "
+      "final {:.0f}% and {:.0f}% of the first L/2^k of the run\n",
+      100.0 * plan.steady_fraction, 100.0 * plan.wide_fraction);
   for (const RunLengthCase& c : cases) {
     fmt::print("\n{}\n", case_title(c.shear_case));
     fmt::print("  {:>10} {:>8} {:>24} {:>8} {:>8} {:>24} {:>8}\n", "run strain", "window",
@@ -192,9 +198,10 @@ inline void print_run_length_table(const AccuracyPlan& plan,
     };
     fmt::print("  error ~ strain^p: p = {} (final 20%), {} (final 50%); expected -0.5\n",
                law(c.narrow), law(c.wide));
-    fmt::print("  strain for a 2% error of mu_b (final 20%, 1/sqrt(strain) from the full run): "
-               "{:.3g}\n",
-               c.strain_for_two_percent);
+    fmt::print(
+        "  strain for a 2% error of mu_b (final 20%, 1/sqrt(strain) from the full run): "
+        "{:.3g}\n",
+        c.strain_for_two_percent);
   }
   fmt::print("\n");
 }
@@ -237,8 +244,7 @@ inline void write_runs_csv(const std::string& path, const std::vector<AccuracyRo
   }
 }
 
-inline void write_run_length_csv(const std::string& path,
-                                 const std::vector<RunLengthCase>& cases) {
+inline void write_run_length_csv(const std::string& path, const std::vector<RunLengthCase>& cases) {
   std::ofstream file = detail::open_csv(path);
   file << "shear_rate,friction,run_strain,window_fraction,window_strain,window_records,mu_b,"
           "mu_b_error,mu_b_reliable,mu_b_block_size\n";
@@ -246,8 +252,8 @@ inline void write_run_length_csv(const std::string& path,
   for (const RunLengthCase& c : cases) {
     for (const RunLengthPoint& p : c.points) {
       const reduce::SteadyValue& v = p.steady.stress_ratio;
-      file << csv_number(c.shear_case.shear_rate) << ',' << csv_number(c.shear_case.friction)
-           << ',' << csv_number(p.run_strain) << ',' << csv_number(p.window_fraction) << ','
+      file << csv_number(c.shear_case.shear_rate) << ',' << csv_number(c.shear_case.friction) << ','
+           << csv_number(p.run_strain) << ',' << csv_number(p.window_fraction) << ','
            << csv_number(p.steady.window_strain) << ',' << p.steady.window_records << ','
            << csv_number(v.mean) << ',' << csv_number(v.error) << ',' << int{v.reliable} << ','
            << v.block_size << '\n';
@@ -264,11 +270,29 @@ inline void write_exponents_csv(const std::string& path, const AccuracyPlan& pla
   for (const RunLengthCase& c : cases) {
     for (const auto& [fraction, law] :
          {std::pair{plan.steady_fraction, c.narrow}, std::pair{plan.wide_fraction, c.wide}}) {
-      file << csv_number(c.shear_case.shear_rate) << ',' << csv_number(c.shear_case.friction)
-           << ',' << csv_number(fraction) << ',' << csv_number(law.exponent) << ','
+      file << csv_number(c.shear_case.shear_rate) << ',' << csv_number(c.shear_case.friction) << ','
+           << csv_number(fraction) << ',' << csv_number(law.exponent) << ','
            << csv_number(law.exponent_error) << ',' << csv_number(law.prefactor) << ','
            << law.points << ','
            << (fraction == plan.steady_fraction ? csv_number(c.strain_for_two_percent) : "")
+           << '\n';
+    }
+  }
+}
+
+// One line per record of each series: strain, instantaneous -sigma_xy/sigma_yy, sigma_yy,
+// N(6-Z).
+inline void write_series_csv(const std::string& path,
+                             const std::vector<std::pair<ShearCase, const ShearSeries*>>& runs) {
+  std::ofstream file = detail::open_csv(path);
+  file << "shear_rate,friction,strain,stress_ratio,sigma_yy,coordination_deficit\n";
+  using detail::csv_number;
+  for (const auto& [c, series] : runs) {
+    for (std::size_t t = 0; t < series->size(); ++t) {
+      file << csv_number(c.shear_rate) << ',' << csv_number(c.friction) << ','
+           << csv_number(series->strain[t]) << ','
+           << csv_number(series->minus_sigma_xy[t] / series->sigma_yy[t]) << ','
+           << csv_number(series->sigma_yy[t]) << ',' << csv_number(series->coordination_deficit[t])
            << '\n';
     }
   }

@@ -7,13 +7,12 @@
 // (reduce/steady_value.hpp): mean over the final fraction of the recorded series,
 // mu_b = -<sigma_xy>/<sigma_yy> with the delta-method error of the ratio.
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <span>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "reduce/linear_least_squares.hpp"
 #include "reduce/steady_value.hpp"
@@ -23,8 +22,8 @@ namespace orowan::bench {
 // The recorded series of one shear run (one entry per record).
 struct ShearSeries {
   std::vector<double> strain;
-  std::vector<double> sigma_yy;            // [Pa]
-  std::vector<double> minus_sigma_xy;      // -sigma_xy [Pa]: mu_b = <-sigma_xy> / <sigma_yy>
+  std::vector<double> sigma_yy;              // [Pa]
+  std::vector<double> minus_sigma_xy;        // -sigma_xy [Pa]: mu_b = <-sigma_xy> / <sigma_yy>
   std::vector<double> coordination_deficit;  // N (6 - Z)
 
   std::size_t size() const { return strain.size(); }
@@ -47,8 +46,7 @@ inline std::size_t records_up_to(const ShearSeries& series, double strain) {
 }
 
 // Steady values over the final `fraction` of the first `records` records (at least 2).
-inline SteadyValues steady_values(const ShearSeries& series, std::size_t records,
-                                  double fraction) {
+inline SteadyValues steady_values(const ShearSeries& series, std::size_t records, double fraction) {
   const auto first = [records](const std::vector<double>& values) {
     return std::span<const double>(values.data(), records);
   };
@@ -66,10 +64,13 @@ inline SteadyValues steady_values(const ShearSeries& series, std::size_t records
   return values;
 }
 
-// (x - x_ref) / sqrt(err^2 + err_ref^2): the difference of two independent estimates in units
-// of its own standard error. Runs at different time steps start from the same relaxed crystal
-// but decorrelate (chaotic dynamics) long before the final window, so their errors add in
-// quadrature. Returns 0 for identical values with zero errors, +-inf for different ones.
+// (x - x_ref) / sqrt(err^2 + err_ref^2): the difference of two estimates in units of the
+// standard error of the difference if they are independent. Runs at different time steps
+// start from the same relaxed crystal; where the dynamics is chaotic they decorrelate long
+// before the final window and the errors add in quadrature; where it is regular (a smoothly
+// gliding dislocation) they stay correlated, their difference scatters less than this, and
+// |deviation| understates how significant a difference is. Returns 0 for identical values
+// with zero errors, +-inf for different ones.
 inline double deviation_in_errors(const reduce::SteadyValue& value,
                                   const reduce::SteadyValue& reference) {
   const double difference = value.mean - reference.mean;
@@ -111,8 +112,8 @@ inline PowerLaw fit_power_law(std::span<const double> lengths, std::span<const d
     design(i, 1) = log_length[static_cast<std::size_t>(i)];
     values(i) = log_error[static_cast<std::size_t>(i)];
   }
-  const reduce::LinearFit fit = reduce::linear_least_squares(design, values,
-                                                             Eigen::VectorXd::Ones(n));
+  const reduce::LinearFit fit =
+      reduce::linear_least_squares(design, values, Eigen::VectorXd::Ones(n));
   law.prefactor = std::exp(fit.parameters(0));
   law.exponent = fit.parameters(1);
   law.exponent_error = fit.errors(1);
@@ -147,8 +148,8 @@ inline std::vector<RunLengthPoint> run_length_study(const ShearSeries& series, i
     const std::size_t records = records_up_to(series, strain);
     if (records < 4) continue;
     for (const double fraction : fractions)
-      points.push_back({series.strain[records - 1], fraction,
-                        steady_values(series, records, fraction)});
+      points.push_back(
+          {series.strain[records - 1], fraction, steady_values(series, records, fraction)});
   }
   return points;
 }

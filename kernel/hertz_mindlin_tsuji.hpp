@@ -45,6 +45,7 @@
 #include <cstddef>
 
 #include "hertz_tsuji.hpp"
+#include "stage_columns.hpp"
 
 namespace orowan::kernel {
 
@@ -66,36 +67,36 @@ struct HertzMindlinTsuji {
     inverse_spring,    // 1 / (k_t sqrt(xi)) [m/N], inf off contact
     column_count
   };
-  using Columns = double* const*;
 
   // Stage 1.
+  template <class Columns>
   void contact(const PairKinematics& k, Columns column, std::size_t p) const {
     const ContactConstants& c = constants;
     const NormalContact n = hertz_tsuji_normal(c, k);
     // Slip at the contact point (LAMMPS uses the full radii here).
     const double spin = 0.5 * c.diameter * k.spin_sum;
-    column[touching][p] = n.touching ? 1.0 : 0.0;
-    column[normal_x][p] = n.nx;
-    column[normal_y][p] = n.ny;
-    column[overlap][p] = n.overlap;
-    column[sqrt_overlap][p] = n.sqrt_overlap;
-    column[damping][p] = n.damping;
-    column[normal_force][p] = n.force;
-    column[tangential_speed][p] = n.nx * k.dvy - n.ny * k.dvx - spin;
+    column(touching, p) = n.touching ? 1.0 : 0.0;
+    column(normal_x, p) = n.nx;
+    column(normal_y, p) = n.ny;
+    column(overlap, p) = n.overlap;
+    column(sqrt_overlap, p) = n.sqrt_overlap;
+    column(damping, p) = n.damping;
+    column(normal_force, p) = n.force;
+    column(tangential_speed, p) = n.nx * k.dvy - n.ny * k.dvx - spin;
     // For the history reset of stage 2; computed here, off the critical path of both stages.
-    column[inverse_spring][p] = 1.0 / (c.tangential_stiffness * n.sqrt_overlap);
+    column(inverse_spring, p) = 1.0 / (c.tangential_stiffness * n.sqrt_overlap);
   }
 
   // Stage 2: steps 1-2 (unless UpdateHistory is false: first evaluation of a run), 3, 4, 5.
-  template <bool UpdateHistory>
+  template <bool UpdateHistory, class Columns>
   PairForce tangential(Columns column, std::size_t p, double& history_x,
                        double& history_y) const {
     const ContactConstants& c = constants;
-    const double nx = column[normal_x][p], ny = column[normal_y][p];
-    const double w = column[tangential_speed][p];
-    const double eta = column[damping][p];
-    const double force = column[normal_force][p];
-    const double spring = c.tangential_stiffness * column[sqrt_overlap][p];  // k_t sqrt(xi)
+    const double nx = column(normal_x, p), ny = column(normal_y, p);
+    const double w = column(tangential_speed, p);
+    const double eta = column(damping, p);
+    const double force = column(normal_force, p);
+    const double spring = c.tangential_stiffness * column(sqrt_overlap, p);  // k_t sqrt(xi)
     const double critical_force = c.friction * std::fabs(force);
 
     // h in the contact frame: along t and along n.
@@ -123,7 +124,7 @@ struct HertzMindlinTsuji {
     const bool sliding = trial_magnitude > critical_force;
     const bool has_history = std::fabs(along_t) + std::fabs(along_n) != 0.0;  // h != 0
     const double scale = critical_force / trial_magnitude;
-    const double slip_t = -(scale * force_t + eta * w) * column[inverse_spring][p];
+    const double slip_t = -(scale * force_t + eta * w) * column(inverse_spring, p);
     const double slip_n = scale * along_n;
     along_t = sliding & has_history ? slip_t : along_t;
     along_n = sliding & has_history ? slip_n : along_n;
@@ -131,17 +132,16 @@ struct HertzMindlinTsuji {
     force_t *= force_scale;
     force_n *= force_scale;
 
-    // Off contact: no force, history zeroed.
-    const bool in_contact = column[touching][p] != 0.0;
+    // Off contact the history is zeroed (the forces are zero already: xi = 0 zeroes k_t sqrt(xi),
+    // eta and F_n, hence F*_t and the cap).
+    const bool in_contact = column(touching, p) != 0.0;
     along_t = in_contact ? along_t : 0.0;
     along_n = in_contact ? along_n : 0.0;
-    force_t = in_contact ? force_t : 0.0;
-    force_n = in_contact ? force_n : 0.0;
     history_x = nx * along_n - ny * along_t;
     history_y = ny * along_n + nx * along_t;
 
     // 5. torque on both spheres, lever arm d/2 - xi/2 (LAMMPS).
-    const double xi = column[overlap][p];
+    const double xi = column(overlap, p);
     const double lever_arm = 0.5 * c.diameter - 0.5 * xi;
     const double normal_total = force + force_n;
     return {nx * normal_total - ny * force_t, ny * normal_total + nx * force_t,
@@ -152,8 +152,7 @@ struct HertzMindlinTsuji {
   PairForce evaluate(const PairKinematics& k, double& history_x, double& history_y,
                      bool update_history) const {
     double values[column_count];
-    double* column[column_count];
-    for (std::size_t f = 0; f < column_count; ++f) column[f] = &values[f];
+    const StageColumns<1> column{values};
     contact(k, column, 0);
     return update_history ? tangential<true>(column, 0, history_x, history_y)
                           : tangential<false>(column, 0, history_x, history_y);

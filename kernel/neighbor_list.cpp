@@ -20,7 +20,7 @@ void NeighborList::build(const Particles& particles, const Box& box) {
   x_at_build = particles.x;
   y_at_build = particles.y;
   if (count == 0) {
-    index_second_members(count);
+    index_runs();
     return;
   }
 
@@ -136,17 +136,55 @@ void NeighborList::build(const Particles& particles, const Box& box) {
     }
   }
   group_begin[count] = static_cast<std::int32_t>(first.size());
-  index_second_members(count);
+  index_runs();
 }
 
-void NeighborList::index_second_members(std::size_t particle_count) {
-  back_begin.assign(particle_count + 1, 0);
-  back_pairs.resize(second.size());
-  for (const std::int64_t j : second) ++back_begin[static_cast<std::size_t>(j) + 1];
-  for (std::size_t j = 0; j < particle_count; ++j) back_begin[j + 1] += back_begin[j];
-  scratch_.fill.assign(back_begin.begin(), back_begin.end() - 1);
-  for (std::size_t p = 0; p < second.size(); ++p) {
-    back_pairs[scratch_.fill[second[p]]++] = static_cast<std::int32_t>(p);
+void NeighborList::index_runs() {
+  // Pairs are visited in list order (by i, then j). A pair (i, j) extends the run that holds
+  // (i - 1, j - 1) with the same image and weight, if i - 1 had such a pair; else it starts a
+  // run. The open runs of the previous i are few (its 3-ish pairs), so they are searched
+  // linearly.
+  runs.clear();
+  std::vector<OpenRun>& previous = scratch_.open_previous;
+  std::vector<OpenRun>& current = scratch_.open_current;
+  previous.clear();
+  current.clear();
+  std::vector<std::size_t>& run_of_pair = scratch_.run_of_pair;
+  run_of_pair.resize(first.size());
+  std::int64_t current_i = -2;
+  for (std::size_t p = 0; p < first.size(); ++p) {
+    const std::int64_t i = first[p], offset = second[p] - first[p];
+    if (i != current_i) {
+      previous.swap(current);
+      if (i != current_i + 1) previous.clear();
+      current.clear();
+      current_i = i;
+    }
+    std::size_t run = runs.size();
+    for (const OpenRun& open : previous) {
+      if (open.offset == offset && open.shift_x == shift_x[p] &&
+          open.virial_weight == virial_weight[p]) {
+        run = open.run;
+      }
+    }
+    if (run == runs.size()) {
+      runs.push_back({i, second[p], 0, 0, shift_x[p], virial_weight[p]});
+    }
+    ++runs[run].length;
+    current.push_back({offset, shift_x[p], virial_weight[p], run});
+    run_of_pair[p] = run;
+  }
+  std::int64_t begin = 0;
+  for (Run& run : runs) {
+    run.begin = begin;
+    begin += run.length;
+  }
+  // Pair p is the (i - run.first)-th pair of its run.
+  run_order.resize(first.size());
+  for (std::size_t p = 0; p < first.size(); ++p) {
+    const Run& run = runs[run_of_pair[p]];
+    run_order[static_cast<std::size_t>(run.begin + (first[p] - run.first))] =
+        static_cast<std::int64_t>(p);
   }
 }
 

@@ -7,10 +7,12 @@
 // skin (periodic in x). The list stays valid while no particle has moved more than skin/2
 // since the build (LAMMPS `neigh_modify check yes`).
 //
-// Beside the groups by first member, the list indexes every particle's pairs in which it is the
-// second member (`back_begin`, `back_pairs`), so that the pair loop sums the forces on a
-// particle by reading its pairs (a gather) instead of scattering each pair force to two
-// particles; see pair_loop.hpp.
+// Beside this order the list keeps the same pairs in runs: a run is a stretch of pairs
+// (i + k, j + k), k = 0 .. length-1, with one periodic image and one virial weight. In the
+// crystal a run follows a lattice direction along a row (or several rows), so the runs are long
+// (200-odd runs for the 12k pairs of the (100,40) crystal) and the pair loop reads both members
+// with contiguous vector loads instead of gathers, and adds the pair forces back to them with
+// contiguous vector adds (pair_loop.hpp). The pair loop works in run order.
 
 #include <cstdint>
 #include <vector>
@@ -31,8 +33,15 @@ struct NeighborList {
   std::vector<double> virial_weight;  // share of the pair in the mobile particles' stress:
                                       // 1 mobile-mobile, 1/2 mobile-wall
   std::vector<std::int32_t> group_begin;  // pairs of i are [group_begin[i], group_begin[i+1])
-  std::vector<std::int32_t> back_begin;   // pairs with second == j are back_pairs[b] for b in
-  std::vector<std::int32_t> back_pairs;   //   [back_begin[j], back_begin[j+1]), increasing
+  struct Run {
+    std::int64_t first = 0, second = 0;  // i and j of the run's first pair
+    std::int64_t length = 0;             // pairs in the run
+    std::int64_t begin = 0;              // index of its first pair in run order
+    double shift_x = 0.0;                // periodic image of j, as shift_x above [m]
+    double virial_weight = 0.0;          // as virial_weight above
+  };
+  std::vector<Run> runs;                 // in order of their first pair in the list
+  std::vector<std::int64_t> run_order;   // run_order[q]: list index of the q-th pair in run order
   std::vector<double> x_at_build, y_at_build;  // positions the list was built from
 
   std::size_t size() const { return first.size(); }
@@ -40,17 +49,24 @@ struct NeighborList {
   // Rebuilds from the current positions (which the caller has wrapped into the box).
   void build(const Particles& particles, const Box& box);
 
-  // Recomputes back_begin and back_pairs from first and second (after a restore).
-  void index_second_members(std::size_t particle_count);
+  // Recomputes runs and run_order from the pair arrays (after a restore).
+  void index_runs();
 
   // Index of pair (i, j) in the list, or -1.
   std::int64_t find(std::int64_t i, std::int64_t j) const;
 
  private:
   // Work arrays of build(), kept to avoid reallocating them at every rebuild.
+  struct OpenRun {
+    std::int64_t offset;  // j - i
+    double shift_x, virial_weight;
+    std::size_t run;
+  };
   struct CellScratch {
     std::vector<std::int32_t> cell_start, cell_of, cell_members, fill, candidates;
     std::vector<double> cell_x, cell_y, candidate_shift;
+    std::vector<OpenRun> open_previous, open_current;  // index_runs()
+    std::vector<std::size_t> run_of_pair;
   };
   CellScratch scratch_;
 };

@@ -3,16 +3,18 @@
 // (an "evaluator" in HOOMD-blue's sense: a small struct with `evaluate` and capability flags)
 // and accumulates forces, torques and, on recording steps only, the virial and contact count.
 //
-// Passes, so that the expensive one vectorises:
-//   1. per pair (SIMD): gather the pair's state, evaluate the law, store the pair force; a law
-//      with history is evaluated in its stages (contact, then tangential), one pass each;
-//   2. per particle (scalar): sum the forces of the pairs it belongs to, read through the
-//      list's two indexes (its own group, where it is i, then the pairs where it is j). This
-//      gather writes every particle once: no zeroing pass, no read-modify-write chains. The
-//      terms are added in pair order, as a scatter over pairs would add them.
+// It works in the list's run order (neighbor_list.hpp): along a run the two members of the
+// pairs are consecutive particles, so every pass reads and writes them with contiguous vector
+// loads and stores, no gathers or scatters. Passes:
+//   1. per pair (SIMD): the pair's state, the law, the pair force; a law with history is
+//      evaluated in its stages (contact, then tangential), one pass each over a block of pairs;
+//   2. per run (SIMD): add the pair forces to the first members, subtract them from the second
+//      (and the torques to both); then velocity Verlet's final half kick if asked for;
 //   3. on recording steps (SIMD): virial, contact count, elastic energy, largest overlap.
-// A law without `needs_rotation` never reads spins or writes torques; one without
-// `needs_history` has no history arrays at all.
+// The history, the pair forces and the recording arrays are in run order. A law without
+// `needs_rotation` never reads spins or writes torques; one without `needs_history` has no
+// history arrays at all. Every order of summation is fixed by the list, so results depend on
+// the inputs only.
 
 #include <algorithm>
 #include <cmath>
@@ -22,7 +24,9 @@
 #include "contact_constants.hpp"
 #include "neighbor_list.hpp"
 #include "particles.hpp"
+#include "stage_columns.hpp"
 #include "tangential_history.hpp"
+#include "velocity_verlet.hpp"
 
 namespace orowan::kernel {
 
@@ -34,7 +38,7 @@ struct PairSums {
   double max_overlap = 0.0;      // [m]
 };
 
-// Per-pair results of pass 1, reused from step to step.
+// Per-pair results of pass 1 (run order), reused from step to step.
 struct PairScratch {
   std::vector<double> fx, fy, torque;
   std::vector<double> dx, dy, overlap;  // recording steps only
@@ -43,155 +47,179 @@ struct PairScratch {
 
 namespace pair_loop_detail {
 
-// Pairs per block of a staged law: its columns (8 x 256 doubles, 16 KiB) stay in L1.
+// Pairs per block of a staged law: its columns (9 x 256 doubles, 18 KiB) stay in L1.
 constexpr std::size_t stage_block = 256;
 
-// Number of columns a staged law passes between its stages (1 for a one-stage law: unused).
-template <class Law>
-constexpr std::size_t stage_columns() {
+// Element `offset` of `v`, or null for an array the caller does not use (left empty).
+template <class T>
+T* element(std::vector<T>& v, std::size_t offset) {
+  return v.empty() ? nullptr : v.data() + offset;
+}
+
+// Pass 1 for the pairs offset .. offset + count - 1 of `run`.
+template <class Law, bool Record, bool UpdateHistory>
+void evaluate_run_block(const Law& law, const NeighborList::Run& run, std::size_t offset,
+                        std::size_t count, const Particles& particles, TangentialHistory& history,
+                        PairScratch& scratch) {
+  const std::size_t i0 = static_cast<std::size_t>(run.first) + offset;
+  const std::size_t j0 = static_cast<std::size_t>(run.second) + offset;
+  const std::size_t q0 = static_cast<std::size_t>(run.begin) + offset;
+  const double shift = run.shift_x;
+  const double* const xi = particles.x.data() + i0;
+  const double* const yi = particles.y.data() + i0;
+  const double* const vxi = particles.vx.data() + i0;
+  const double* const vyi = particles.vy.data() + i0;
+  const double* const omegai = particles.omega.data() + i0;
+  const double* const xj = particles.x.data() + j0;
+  const double* const yj = particles.y.data() + j0;
+  const double* const vxj = particles.vx.data() + j0;
+  const double* const vyj = particles.vy.data() + j0;
+  const double* const omegaj = particles.omega.data() + j0;
+  double* const pair_fx = element(scratch.fx, q0);
+  double* const pair_fy = element(scratch.fy, q0);
+  double* const pair_torque = element(scratch.torque, q0);
+  double* const pair_dx = element(scratch.dx, q0);
+  double* const pair_dy = element(scratch.dy, q0);
+  double* const pair_overlap = element(scratch.overlap, q0);
+  double* const history_x = element(history.x, q0);
+  double* const history_y = element(history.y, q0);
+  const StageColumns<stage_block> columns{scratch.columns.data()};
+
+  // Pass 1 proper for a one-stage law; the first stage of a staged law (with history), whose
+  // results go to the columns.
+#pragma omp simd
+  for (std::size_t k = 0; k < count; ++k) {
+    PairKinematics kinematics;
+    kinematics.dx = xi[k] - xj[k] - shift;
+    kinematics.dy = yi[k] - yj[k];
+    kinematics.dvx = vxi[k] - vxj[k];
+    kinematics.dvy = vyi[k] - vyj[k];
+    kinematics.spin_sum = Law::needs_rotation ? omegai[k] + omegaj[k] : 0.0;
+    if constexpr (Record) {
+      pair_dx[k] = kinematics.dx;
+      pair_dy[k] = kinematics.dy;
+    }
+    if constexpr (Law::needs_history) {
+      law.contact(kinematics, columns, k);
+    } else {
+      const PairForce force = law.evaluate(kinematics);
+      pair_fx[k] = force.fx;
+      pair_fy[k] = force.fy;
+      if constexpr (Law::needs_rotation) pair_torque[k] = force.torque;
+      if constexpr (Record) pair_overlap[k] = force.overlap;
+    }
+  }
   if constexpr (Law::needs_history) {
-    return Law::column_count;
-  } else {
-    return 1;
+    // Stage 2, from the columns.
+#pragma omp simd
+    for (std::size_t k = 0; k < count; ++k) {
+      const PairForce force =
+          law.template tangential<UpdateHistory>(columns, k, history_x[k], history_y[k]);
+      pair_fx[k] = force.fx;
+      pair_fy[k] = force.fy;
+      pair_torque[k] = force.torque;
+      if constexpr (Record) pair_overlap[k] = force.overlap;
+    }
   }
 }
 
 template <class Law, bool Record, bool UpdateHistory>
-void evaluate_pairs(const Law& law, const NeighborList& list, const Particles& particles,
+void evaluate_pairs(const Law& law_in, const NeighborList& list, const Particles& particles,
                     TangentialHistory& history, PairScratch& scratch) {
-  const std::size_t pair_count = list.size();
-  const std::int64_t* const first = list.first.data();
-  const std::int64_t* const second = list.second.data();
-  const double* const shift_x = list.shift_x.data();
-  const double* const x = particles.x.data();
-  const double* const y = particles.y.data();
-  const double* const vx = particles.vx.data();
-  const double* const vy = particles.vy.data();
-  const double* const omega = particles.omega.data();
-  double* const pair_fx = scratch.fx.data();
-  double* const pair_fy = scratch.fy.data();
-  double* const pair_torque = scratch.torque.data();
-  double* const pair_dx = scratch.dx.data();
-  double* const pair_dy = scratch.dy.data();
-  double* const pair_overlap = scratch.overlap.data();
-  double* const history_x = history.x.data();
-  double* const history_y = history.y.data();
-  double* columns[stage_columns<Law>()] = {};
-  if constexpr (Law::needs_history) {
-    for (std::size_t f = 0; f < Law::column_count; ++f) {
-      columns[f] = scratch.columns.data() + f * stage_block;
-    }
-  }
-
-  // A one-stage law runs over all pairs at once; a staged law block by block, each stage over
-  // the block before the next, so that the columns between stages stay in the L1 cache.
-  const std::size_t block = Law::needs_history ? stage_block : std::max<std::size_t>(pair_count, 1);
-  for (std::size_t begin = 0; begin < pair_count; begin += block) {
-    const std::size_t end = std::min(begin + block, pair_count);
-    // Pass 1 proper for a one-stage law; the first stage of a staged law (with history), whose
-    // results go to the columns (row p - begin).
-#pragma omp simd
-    for (std::size_t p = begin; p < end; ++p) {
-      const std::int64_t i = first[p];
-      const std::int64_t j = second[p];
-      PairKinematics kinematics;
-      kinematics.dx = x[i] - x[j] - shift_x[p];
-      kinematics.dy = y[i] - y[j];
-      kinematics.dvx = vx[i] - vx[j];
-      kinematics.dvy = vy[i] - vy[j];
-      kinematics.spin_sum = Law::needs_rotation ? omega[i] + omega[j] : 0.0;
-      if constexpr (Record) {
-        pair_dx[p] = kinematics.dx;
-        pair_dy[p] = kinematics.dy;
-      }
-      if constexpr (Law::needs_history) {
-        law.contact(kinematics, columns, p - begin);
-      } else {
-        const PairForce force = law.evaluate(kinematics);
-        pair_fx[p] = force.fx;
-        pair_fy[p] = force.fy;
-        if constexpr (Law::needs_rotation) pair_torque[p] = force.torque;
-        if constexpr (Record) pair_overlap[p] = force.overlap;
-      }
-    }
-    if constexpr (Law::needs_history) {
-      // Stage 2, from the columns: no gathers.
-#pragma omp simd
-      for (std::size_t p = begin; p < end; ++p) {
-        const PairForce force =
-            law.template tangential<UpdateHistory>(columns, p - begin, history_x[p], history_y[p]);
-        pair_fx[p] = force.fx;
-        pair_fy[p] = force.fy;
-        pair_torque[p] = force.torque;
-        if constexpr (Record) pair_overlap[p] = force.overlap;
-      }
+  // A local copy: the stores of the loops cannot alias it, so its constants stay in registers
+  // instead of being reloaded in every iteration.
+  const Law law = law_in;
+  // A one-stage law takes a run at once; a staged law block by block, each stage over the
+  // block before the next, so that the columns between the stages stay in the L1 cache.
+  for (const NeighborList::Run& run : list.runs) {
+    const std::size_t length = static_cast<std::size_t>(run.length);
+    const std::size_t block = Law::needs_history ? stage_block : length;
+    for (std::size_t offset = 0; offset < length; offset += block) {
+      evaluate_run_block<Law, Record, UpdateHistory>(law, run, offset,
+                                                     std::min(block, length - offset), particles,
+                                                     history, scratch);
     }
   }
 }
 
-// Pass 2: force (and torque) on every particle from the pair forces, F_i = sum over pairs (i, j)
-// of F_ij minus sum over pairs (j, i) of F_ji; the torque of a pair acts on both members.
+// Pass 2: force (and torque) on every particle, F_i = sum over pairs (i, j) of F_ij minus sum
+// over pairs (j, i) of F_ji; the torque of a pair acts on both members. Then, with a kick, the
+// final half kick of the mobile particles.
 template <bool Rotation>
-void sum_pair_forces(const NeighborList& list, const PairScratch& scratch, Particles& particles) {
-  const std::size_t count = particles.size();
-  const std::int32_t* const group_begin = list.group_begin.data();
-  const std::int32_t* const back_begin = list.back_begin.data();
-  const std::int32_t* const back_pairs = list.back_pairs.data();
-  const double* const pair_fx = scratch.fx.data();
-  const double* const pair_fy = scratch.fy.data();
-  const double* const pair_torque = scratch.torque.data();
-  double* const fx = particles.fx.data();
-  double* const fy = particles.fy.data();
-  double* const torque = particles.torque.data();
-  for (std::size_t i = 0; i < count; ++i) {
-    double sum_x = 0.0, sum_y = 0.0, sum_torque = 0.0;
-    // Pairs (j, i) have j < i, so they come before i's own group in pair order. (Few pairs per
-    // particle: unrolling these loops only adds branches.)
-#pragma GCC unroll 1
-    for (std::int32_t b = back_begin[i]; b < back_begin[i + 1]; ++b) {
-      const std::int32_t p = back_pairs[b];
-      sum_x -= pair_fx[p];
-      sum_y -= pair_fy[p];
-      if constexpr (Rotation) sum_torque += pair_torque[p];
+void sum_pair_forces(const NeighborList& list, const PairScratch& scratch, Particles& particles,
+                     const HalfKick* kick) {
+  std::fill(particles.fx.begin(), particles.fx.end(), 0.0);
+  std::fill(particles.fy.begin(), particles.fy.end(), 0.0);
+  if constexpr (Rotation) std::fill(particles.torque.begin(), particles.torque.end(), 0.0);
+  for (const NeighborList::Run& run : list.runs) {
+    const std::size_t length = static_cast<std::size_t>(run.length);
+    const double* const pair_fx = scratch.fx.data() + run.begin;
+    const double* const pair_fy = scratch.fy.data() + run.begin;
+    const double* const pair_torque = Rotation ? scratch.torque.data() + run.begin : nullptr;
+    // The two members' ranges may overlap (j = i + 1 along a row): one loop each.
+    double* const fxi = particles.fx.data() + run.first;
+    double* const fyi = particles.fy.data() + run.first;
+    double* const torquei = Rotation ? particles.torque.data() + run.first : nullptr;
+#pragma omp simd
+    for (std::size_t k = 0; k < length; ++k) {
+      fxi[k] += pair_fx[k];
+      fyi[k] += pair_fy[k];
+      if constexpr (Rotation) torquei[k] += pair_torque[k];
     }
-#pragma GCC unroll 1
-    for (std::int32_t p = group_begin[i]; p < group_begin[i + 1]; ++p) {
-      sum_x += pair_fx[p];
-      sum_y += pair_fy[p];
-      if constexpr (Rotation) sum_torque += pair_torque[p];
+    double* const fxj = particles.fx.data() + run.second;
+    double* const fyj = particles.fy.data() + run.second;
+    double* const torquej = Rotation ? particles.torque.data() + run.second : nullptr;
+#pragma omp simd
+    for (std::size_t k = 0; k < length; ++k) {
+      fxj[k] -= pair_fx[k];
+      fyj[k] -= pair_fy[k];
+      if constexpr (Rotation) torquej[k] += pair_torque[k];
     }
-    fx[i] = sum_x;
-    fy[i] = sum_y;
-    if constexpr (Rotation) torque[i] = sum_torque;
+  }
+  if (kick != nullptr) {
+    const double velocity_factor = kick->velocity_factor, spin_factor = kick->spin_factor;
+    double* const vx = particles.vx.data();
+    double* const vy = particles.vy.data();
+    double* const omega = particles.omega.data();
+    const double* const fx = particles.fx.data();
+    const double* const fy = particles.fy.data();
+    const double* const torque = particles.torque.data();
+#pragma omp simd
+    for (std::size_t i = kick->begin; i < kick->end; ++i) {
+      vx[i] += velocity_factor * fx[i];
+      vy[i] += velocity_factor * fy[i];
+      if constexpr (Rotation) omega[i] += spin_factor * torque[i];
+    }
   }
 }
 
 // Pass 3: the sums of a recording step, from the pair vectors and forces of pass 1.
 inline void sum_pair_observables(const NeighborList& list, const PairScratch& scratch,
                                  double normal_stiffness, PairSums& sums) {
-  const std::size_t pair_count = list.size();
-  const double* const weight = list.virial_weight.data();
-  const double* const pair_fx = scratch.fx.data();
-  const double* const pair_fy = scratch.fy.data();
-  const double* const pair_dx = scratch.dx.data();
-  const double* const pair_dy = scratch.dy.data();
-  const double* const pair_overlap = scratch.overlap.data();
   const double elastic_prefactor = 0.4 * normal_stiffness;
   double virial_xx = 0.0, virial_yy = 0.0, virial_xy = 0.0, virial_yx = 0.0;
   double contacts = 0.0, elastic = 0.0, max_overlap = 0.0;
+  for (const NeighborList::Run& run : list.runs) {
+    const std::size_t length = static_cast<std::size_t>(run.length);
+    const double w = run.virial_weight;
+    const double* const pair_fx = scratch.fx.data() + run.begin;
+    const double* const pair_fy = scratch.fy.data() + run.begin;
+    const double* const pair_dx = scratch.dx.data() + run.begin;
+    const double* const pair_dy = scratch.dy.data() + run.begin;
+    const double* const pair_overlap = scratch.overlap.data() + run.begin;
 #pragma omp simd reduction(+ : virial_xx, virial_yy, virial_xy, virial_yx, contacts, elastic) \
     reduction(max : max_overlap)
-  for (std::size_t p = 0; p < pair_count; ++p) {
-    const double w = weight[p];
-    const double overlap = pair_overlap[p];
-    virial_xx += w * pair_dx[p] * pair_fx[p];
-    virial_yy += w * pair_dy[p] * pair_fy[p];
-    virial_xy += w * pair_dx[p] * pair_fy[p];
-    virial_yx += w * pair_dy[p] * pair_fx[p];
-    const double touching = overlap > 0.0 ? 1.0 : 0.0;
-    contacts += touching * 2.0 * w;
-    elastic += elastic_prefactor * overlap * overlap * std::sqrt(overlap);
-    max_overlap = std::max(max_overlap, overlap);
+    for (std::size_t k = 0; k < length; ++k) {
+      const double overlap = pair_overlap[k];
+      virial_xx += w * pair_dx[k] * pair_fx[k];
+      virial_yy += w * pair_dy[k] * pair_fy[k];
+      virial_xy += w * pair_dx[k] * pair_fy[k];
+      virial_yx += w * pair_dy[k] * pair_fx[k];
+      const double touching = overlap > 0.0 ? 1.0 : 0.0;
+      contacts += touching * 2.0 * w;
+      elastic += elastic_prefactor * overlap * overlap * std::sqrt(overlap);
+      max_overlap = std::max(max_overlap, overlap);
+    }
   }
   sums.virial_xx = virial_xx;
   sums.virial_yy = virial_yy;
@@ -204,18 +232,22 @@ inline void sum_pair_observables(const NeighborList& list, const PairScratch& sc
 
 }  // namespace pair_loop_detail
 
-// Forces (and torques) on all particles from the listed pairs; `sums` (recording steps) gets
-// the virial and contact sums. `update_history` is false only for the first evaluation of a
+// Forces (and torques) on all particles from the listed pairs, with the history in the list's
+// run order; `sums` (recording steps) gets the virial and contact sums; `kick`, if given, is
+// applied to the mobile particles once their forces are summed (velocity Verlet's final half
+// kick). `update_history` is false only for the first evaluation of a
 // run (LAMMPS `setup`), see hertz_mindlin_tsuji.hpp.
 template <class Law, bool Record>
 void compute_pair_forces(const Law& law, const NeighborList& list, Particles& particles,
                          TangentialHistory& history, bool update_history, PairScratch& scratch,
-                         PairSums* sums) {
+                         PairSums* sums, const HalfKick* kick = nullptr) {
   const std::size_t pair_count = list.size();
   scratch.fx.resize(pair_count);
   scratch.fy.resize(pair_count);
   if constexpr (Law::needs_rotation) scratch.torque.resize(pair_count);
-  if constexpr (Law::needs_history) scratch.columns.resize(Law::column_count * pair_loop_detail::stage_block);
+  if constexpr (Law::needs_history) {
+    scratch.columns.resize(Law::column_count * pair_loop_detail::stage_block);
+  }
   if constexpr (Record) {
     scratch.dx.resize(pair_count);
     scratch.dy.resize(pair_count);
@@ -228,7 +260,7 @@ void compute_pair_forces(const Law& law, const NeighborList& list, Particles& pa
   } else {
     evaluate_pairs<Law, Record, false>(law, list, particles, history, scratch);
   }
-  sum_pair_forces<Law::needs_rotation>(list, scratch, particles);
+  sum_pair_forces<Law::needs_rotation>(list, scratch, particles, kick);
   if constexpr (Record) sum_pair_observables(list, scratch, law.constants.normal_stiffness, *sums);
 }
 

@@ -58,9 +58,12 @@ void Simulation::start(WallProtocol protocol, double friction, double shear_rate
     }
   }
 
+  run_history_ = TangentialHistory{};
   history_ = TangentialHistory{};
+  history_current_ = true;
   rebuild_neighbor_list();
-  if (frictional_) history_.resize_for(list_);
+  if (frictional_) run_history_.resize_for(list_);
+  history_current_ = false;
   compute_forces(/*update_history=*/false, /*record=*/true);
   finish_observables();
 }
@@ -74,17 +77,16 @@ void Simulation::advance(long steps, long record_interval, const Recorder& recor
 }
 
 // One velocity-Verlet step (LAMMPS fix nve/sphere order):
-//   - half kick and drift of the mobile particles (and half kick of spins with friction)
+//   - half kick and drift of the mobile particles (and half kick of the spins with friction)
 //   - the top wall follows its protocol
 //   - rebuild the neighbour list if anything moved more than half the skin
-//   - forces (plus virial and contact count on recording steps)
-//   - second half kick
+//   - forces (plus virial and contact count on recording steps), and as each particle's force
+//     is summed its second half kick
 void Simulation::step_once(bool record) {
   const double dt = scene_.time_step;
-  const std::size_t begin = particles_.mobile_begin, end = particles_.mobile_end;
-  double max_displacement_squared =
-      half_kick_and_drift(particles_, begin, end, dt, inverse_mass_, list_);
-  if (frictional_) half_kick_spins(particles_, begin, end, dt, inverse_inertia_);
+  const std::size_t end = particles_.mobile_end;
+  const HalfKick kick = half_kick_of(particles_, dt, inverse_mass_, inverse_inertia_, frictional_);
+  double max_displacement_squared = half_kick_and_drift(particles_, kick, dt, list_);
   ++step_;
   max_displacement_squared = std::max(max_displacement_squared, move_top_wall());
   if (!(max_displacement_squared < std::numeric_limits<double>::max())) {
@@ -94,9 +96,7 @@ void Simulation::step_once(bool record) {
   const double half_skin = 0.5 * list_.skin;
   if (max_displacement_squared > half_skin * half_skin) rebuild_neighbor_list();
   if (failure_) return;
-  compute_forces(/*update_history=*/true, record);
-  half_kick(particles_, begin, end, dt, inverse_mass_);
-  if (frictional_) half_kick_spins(particles_, begin, end, dt, inverse_inertia_);
+  compute_forces(/*update_history=*/true, record, &kick);  // and the second half kick
   if (wall_.protocol == WallProtocol::relaxation) {
     wall_.velocity += 0.5 * dt * inverse_mass_ * wall_mean_force_;
     for (std::size_t i = end; i < particles_.size(); ++i) particles_.vx[i] = wall_.velocity;
@@ -158,44 +158,57 @@ void Simulation::rebuild_neighbor_list() {
       return;
     }
   }
-  if (frictional_ && !history_.x.empty()) {
+  if (frictional_ && !run_history_.x.empty()) {
     // The list the history is aligned with becomes previous_list_; the new list is built in the
-    // buffers of the one before (no allocation, no copy).
+    // buffers of the one before (no allocation, no copy). The history is carried over in list
+    // order and returned to run order.
     std::swap(list_, previous_list_);
     list_.cutoff = previous_list_.cutoff;
     list_.skin = previous_list_.skin;
     list_.build(particles_, box_);
+    history_.from_run_order(previous_list_, run_history_);
     history_.carry_over(previous_list_, list_);
+    history_.to_run_order(list_, run_history_);
+    history_current_ = true;
   } else {
     list_.build(particles_, box_);
   }
   ++neighbor_builds_;
 }
 
-void Simulation::compute_forces(bool update_history, bool record) {
+void Simulation::compute_forces(bool update_history, bool record, const HalfKick* kick) {
   ContactConstants constants =
       make_contact_constants(scene_.material, scene_.restitution, friction_, scene_.time_step);
   if (damping_disabled_) constants.damping_prefactor = 0.0;
   if (frictional_) {
     const HertzMindlinTsuji law{constants};
     if (record) {
-      compute_pair_forces<HertzMindlinTsuji, true>(law, list_, particles_, history_,
-                                                   update_history, scratch_, &sums_);
+      compute_pair_forces<HertzMindlinTsuji, true>(law, list_, particles_, run_history_,
+                                                   update_history, scratch_, &sums_, kick);
     } else {
-      compute_pair_forces<HertzMindlinTsuji, false>(law, list_, particles_, history_,
-                                                    update_history, scratch_, nullptr);
+      compute_pair_forces<HertzMindlinTsuji, false>(law, list_, particles_, run_history_,
+                                                    update_history, scratch_, nullptr, kick);
     }
   } else {
     const HertzTsuji law{constants};
     if (record) {
-      compute_pair_forces<HertzTsuji, true>(law, list_, particles_, history_, false, scratch_,
-                                            &sums_);
+      compute_pair_forces<HertzTsuji, true>(law, list_, particles_, run_history_, false, scratch_,
+                                            &sums_, kick);
     } else {
-      compute_pair_forces<HertzTsuji, false>(law, list_, particles_, history_, false, scratch_,
-                                             nullptr);
+      compute_pair_forces<HertzTsuji, false>(law, list_, particles_, run_history_, false, scratch_,
+                                             nullptr, kick);
     }
   }
+  if (frictional_) history_current_ = false;
   if (wall_.protocol == WallProtocol::relaxation) wall_mean_force_ = wall_.mean_force_x(particles_);
+}
+
+const TangentialHistory& Simulation::tangential_history() const {
+  if (!history_current_) {
+    history_.from_run_order(list_, run_history_);
+    history_current_ = true;
+  }
+  return history_;
 }
 
 void Simulation::finish_observables() {
@@ -281,8 +294,8 @@ Checkpoint Simulation::checkpoint() const {
              {"list_virial_weight", list_.virial_weight},
              {"list_x_at_build", list_.x_at_build},
              {"list_y_at_build", list_.y_at_build},
-             {"history_x", history_.x},
-             {"history_y", history_.y},
+             {"history_x", tangential_history().x},
+             {"history_y", tangential_history().y},
              {"wall_start_x", wall_.start_x},
              {"wall_image_shift", wall_.image_shift},
              {"scalars",
@@ -333,9 +346,11 @@ void Simulation::restore(const Checkpoint& c) {
   list_.first = integer("list_first");
   list_.second = integer("list_second");
   list_.group_begin = to32(integer("list_group_begin"));
-  list_.index_second_members(p.size());
+  list_.index_runs();
   history_.x = real("history_x");
   history_.y = real("history_y");
+  history_.to_run_order(list_, run_history_);
+  history_current_ = true;
   wall_.start_x = real("wall_start_x");
   wall_.image_shift = real("wall_image_shift");
   const std::vector<double>& scalars = real("scalars");

@@ -21,6 +21,7 @@
 #include "scene.hpp"
 #include "tangential_history.hpp"
 #include "top_wall.hpp"
+#include "velocity_verlet.hpp"
 
 namespace orowan::kernel {
 
@@ -53,7 +54,8 @@ class Simulation {
   const Box& box() const { return box_; }
   const Scene& scene() const { return scene_; }
   const NeighborList& neighbor_list() const { return list_; }
-  const TangentialHistory& tangential_history() const { return history_; }
+  // Aligned with neighbor_list() (the pair loop keeps its own copy in run order).
+  const TangentialHistory& tangential_history() const;
   long step() const { return step_; }
   double shear_rate() const { return shear_rate_; }
   double friction() const { return friction_; }
@@ -72,7 +74,7 @@ class Simulation {
   void step_once(bool record);
   double move_top_wall();
   void rebuild_neighbor_list();
-  void compute_forces(bool update_history, bool record);
+  void compute_forces(bool update_history, bool record, const HalfKick* kick = nullptr);
   void finish_observables();
   void check_health_at_record();
 
@@ -81,7 +83,9 @@ class Simulation {
   Particles particles_;
   NeighborList list_;
   NeighborList previous_list_;  // buffers of the list before the last rebuild (friction only)
-  TangentialHistory history_;
+  TangentialHistory run_history_;           // the tangential history, in list_'s run order
+  mutable TangentialHistory history_;       // the same in list_'s order, refreshed on demand
+  mutable bool history_current_ = true;     // history_ matches run_history_
   PairScratch scratch_;
   PairSums sums_;
   TopWall wall_;

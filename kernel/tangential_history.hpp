@@ -9,7 +9,10 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "neighbor_list.hpp"
 
@@ -44,6 +47,39 @@ struct TangentialHistory {
     }
     x.swap(new_x);
     y.swap(new_y);
+  }
+
+  // The same history in the run order of `list` (the order the pair loop works in), and back.
+  // An empty history (frictionless run) stays empty.
+  void to_run_order(const NeighborList& list, TangentialHistory& run_ordered) const {
+    permute(list, x, y, run_ordered.x, run_ordered.y, /*to_run_order=*/true);
+  }
+  void from_run_order(const NeighborList& list, const TangentialHistory& run_ordered) {
+    permute(list, run_ordered.x, run_ordered.y, x, y, /*to_run_order=*/false);
+  }
+
+ private:
+  static void permute(const NeighborList& list, const std::vector<double>& from_x,
+                      const std::vector<double>& from_y, std::vector<double>& to_x,
+                      std::vector<double>& to_y, bool to_run_order) {
+    const std::size_t count = from_x.empty() ? 0 : list.run_order.size();
+    if (from_x.size() != count || from_y.size() != count) {
+      throw std::invalid_argument(
+          fmt::format("tangential history of {} pairs for a neighbour list of {} pairs",
+                      from_x.size(), list.run_order.size()));
+    }
+    to_x.resize(count);
+    to_y.resize(count);
+    for (std::size_t q = 0; q < count; ++q) {
+      const std::size_t p = static_cast<std::size_t>(list.run_order[q]);
+      if (to_run_order) {
+        to_x[q] = from_x[p];
+        to_y[q] = from_y[p];
+      } else {
+        to_x[p] = from_x[q];
+        to_y[p] = from_y[q];
+      }
+    }
   }
 };
 

@@ -3,6 +3,8 @@
 //   initial_integrate: v += (dt/2) F/m,  x += dt v,  omega += (dt/2) T/I
 //   (forces)
 //   final_integrate:   v += (dt/2) F/m,  omega += (dt/2) T/I
+// The final half kick is applied by the pair loop as it sums each particle's force (pass 2 of
+// pair_loop.hpp: one pass over the particles instead of two), with the HalfKick below.
 
 #include <algorithm>
 #include <cstddef>
@@ -12,26 +14,46 @@
 
 namespace orowan::kernel {
 
-// Half kick and drift of particles [begin, end); returns the largest squared displacement
-// since the neighbour list was built [m^2] (the rebuild criterion, computed while the
-// positions are in registers).
-inline double half_kick_and_drift(Particles& p, std::size_t begin, std::size_t end,
-                                  double time_step, double inverse_mass,
-                                  const NeighborList& list) {
-  const double half_dt_over_m = 0.5 * time_step * inverse_mass;
+// The half kick v += (dt/2) F/m, omega += (dt/2) T/I of the mobile particles [begin, end).
+struct HalfKick {
+  std::size_t begin = 0, end = 0;
+  double velocity_factor = 0.0;  // dt / (2 m) [s/kg]
+  double spin_factor = 0.0;      // dt / (2 I) [s/(kg m^2)]
+  bool spins = false;            // also kick the spins (frictional law)
+
+
+};
+
+inline HalfKick half_kick_of(const Particles& p, double time_step, double inverse_mass,
+                             double inverse_inertia, bool spins) {
+  return {p.mobile_begin, p.mobile_end, 0.5 * time_step * inverse_mass,
+          0.5 * time_step * inverse_inertia, spins};
+}
+
+// Half kick and drift (and the spins' half kick if kick.spins); returns the largest squared
+// displacement since the neighbour list was built [m^2] (the rebuild criterion, computed while
+// the positions are in registers).
+template <bool Spins>
+double half_kick_and_drift(Particles& p, const HalfKick& kick, double time_step,
+                           const NeighborList& list) {
+  const double half_dt_over_m = kick.velocity_factor;
+  const double half_dt_over_inertia = kick.spin_factor;
   double* const x = p.x.data();
   double* const y = p.y.data();
   double* const vx = p.vx.data();
   double* const vy = p.vy.data();
+  double* const omega = p.omega.data();
   const double* const fx = p.fx.data();
   const double* const fy = p.fy.data();
+  const double* const torque = p.torque.data();
   const double* const x0 = list.x_at_build.data();
   const double* const y0 = list.y_at_build.data();
   double max_displacement_squared = 0.0;
 #pragma omp simd reduction(max : max_displacement_squared)
-  for (std::size_t i = begin; i < end; ++i) {
+  for (std::size_t i = kick.begin; i < kick.end; ++i) {
     vx[i] += half_dt_over_m * fx[i];
     vy[i] += half_dt_over_m * fy[i];
+    if constexpr (Spins) omega[i] += half_dt_over_inertia * torque[i];
     x[i] += time_step * vx[i];
     y[i] += time_step * vy[i];
     const double dx = x[i] - x0[i];
@@ -41,27 +63,10 @@ inline double half_kick_and_drift(Particles& p, std::size_t begin, std::size_t e
   return max_displacement_squared;
 }
 
-inline void half_kick(Particles& p, std::size_t begin, std::size_t end, double time_step,
-                      double inverse_mass) {
-  const double half_dt_over_m = 0.5 * time_step * inverse_mass;
-  double* const vx = p.vx.data();
-  double* const vy = p.vy.data();
-  const double* const fx = p.fx.data();
-  const double* const fy = p.fy.data();
-#pragma omp simd
-  for (std::size_t i = begin; i < end; ++i) {
-    vx[i] += half_dt_over_m * fx[i];
-    vy[i] += half_dt_over_m * fy[i];
-  }
-}
-
-inline void half_kick_spins(Particles& p, std::size_t begin, std::size_t end, double time_step,
-                            double inverse_inertia) {
-  const double half_dt_over_inertia = 0.5 * time_step * inverse_inertia;
-  double* const omega = p.omega.data();
-  const double* const torque = p.torque.data();
-#pragma omp simd
-  for (std::size_t i = begin; i < end; ++i) omega[i] += half_dt_over_inertia * torque[i];
+inline double half_kick_and_drift(Particles& p, const HalfKick& kick, double time_step,
+                                  const NeighborList& list) {
+  return kick.spins ? half_kick_and_drift<true>(p, kick, time_step, list)
+                    : half_kick_and_drift<false>(p, kick, time_step, list);
 }
 
 }  // namespace orowan::kernel

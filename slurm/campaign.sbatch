@@ -15,7 +15,7 @@
 #   - the input is bad (exit 2) or, in the first segment, the store is in use by another job
 #     (exit 4);
 #   - the job was stopped by SIGTERM/SIGINT (scancel without -s, preemption, the hard limit):
-#     the ranks still checkpoint; resubmit (or requeue) to continue;
+#     the ranks still checkpoint; submit the job again to continue;
 #   - OROWAN_MAX_STALLED consecutive segments made no progress (a run that crashes the engine
 #     every time, a broken node, ...), or the job was requeued OROWAN_MAX_REQUEUES times.
 # Runs that blow up (NaN, escaping particles) do not stop anything: the engine marks them
@@ -27,11 +27,13 @@
 #                        relative to the job's working directory (the submit directory)
 #   OROWAN_STORE         its store, only for the progress check (default: the campaign's
 #                        `store:` key, relative to the working directory)
-#   OROWAN_LAUNCHER      launcher and rank count (default: "mpirun -np $SLURM_NTASKS");
-#                        "srun --mpi=pmix" works too. Plain srun and --mpi=pmi2 do not launch
-#                        Debian's Open MPI (it has no Slurm PMI).
+#   OROWAN_LAUNCHER      launcher and rank count (default: "mpirun -np $SLURM_NTASKS"), e.g.
+#                        "mpirun --oversubscribe -np 65" with --ntasks=64: one worker per core
+#                        plus the idle master, the shape `orowan plan` assumes (README), or
+#                        "srun --mpi=pmix". Plain srun and --mpi=pmi2 do not launch Debian's
+#                        Open MPI (it has no Slurm PMI).
 #   OROWAN_MPIRUN_FLAGS  extra launcher flags, split at spaces (default: none), e.g.
-#                        "--bind-to core" or "--oversubscribe -np 65" (see README: master rank)
+#                        "--bind-to core"
 #   OROWAN_RUN_FLAGS     extra flags for `orowan run`, split at spaces (default: none)
 #   OROWAN_MAX_STALLED   segments in a row without progress before giving up (default: 3)
 #   OROWAN_MAX_REQUEUES  requeues before giving up (default: 200)
@@ -87,7 +89,9 @@ progress_digest() {
         "$store" 2>/dev/null; then
       :
     else
-      "$orowan" status "$store" 2>&1
+      # Without h5dump: orowan's own view, less its line about the lock (which names the
+      # pid of the last holder and would change even when nothing else did).
+      "$orowan" status "$store" 2>&1 | grep -v '^campaign '
     fi
     if [[ -d $store.checkpoints ]]; then
       find "$store.checkpoints" -type f -printf '%P %s %T@\n' | sort

@@ -106,6 +106,16 @@ StorePlan decide(const std::string& store_path, const Campaign& campaign,
       store_path, campaign.source_path, comparison.reason, store_path));
 }
 
+// Keeps the store as it was before an extension in `<store>.previous` (a hard link, or a copy
+// where the file system has none), so that the rename of the new store over it stays atomic.
+void keep_previous_version(const std::string& store_path) {
+  const std::string previous = store_path + ".previous";
+  std::filesystem::remove(previous);
+  std::error_code no_link;
+  std::filesystem::create_hard_link(store_path, previous, no_link);
+  if (no_link) std::filesystem::copy_file(store_path, previous);
+}
+
 // Creates the store for `plan` beside its final path, copies the old store's runs into it when
 // extending, and moves it into place (collective).
 void build_store(const mpi::Communicator& communicator, const std::string& store_path,
@@ -121,8 +131,8 @@ void build_store(const mpi::Communicator& communicator, const std::string& store
   });
   fresh.close();
   on_root(communicator, [&] {
-    if (how == StorePlan::extend) std::filesystem::rename(store_path, store_path + ".previous");
-    std::filesystem::rename(fresh_path, store_path);
+    if (how == StorePlan::extend) keep_previous_version(store_path);
+    std::filesystem::rename(fresh_path, store_path);  // atomic: the old or the new store
   });
   communicator.barrier();
 }

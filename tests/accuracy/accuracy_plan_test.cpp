@@ -24,11 +24,10 @@ TEST(AccuracyPlan, EveryRunCoversItsStrainInWholeRecordIntervals) {
       const double record_spacing = c.shear_rate * dt * static_cast<double>(interval);
       EXPECT_EQ(steps % interval, 0) << "rate " << c.shear_rate << " m " << m;
       EXPECT_GE(c.shear_rate * dt * static_cast<double>(steps), plan.sweep_strain * (1 - 1e-12));
-      EXPECT_LT(c.shear_rate * dt * static_cast<double>(steps),
-                plan.sweep_strain + record_spacing);
+      EXPECT_LT(c.shear_rate * dt * static_cast<double>(steps), plan.sweep_strain + record_spacing);
       // Rounding to whole steps keeps the spacing within 6% of its target at m <= 12.
-      EXPECT_NEAR(record_spacing / plan.record_strain, 1.0, 0.06) << "rate " << c.shear_rate
-                                                                  << " m " << m;
+      EXPECT_NEAR(record_spacing / plan.record_strain, 1.0, 0.06)
+          << "rate " << c.shear_rate << " m " << m;
     }
   }
   // rate 1 /s, dt_0 = 8.9e-6 s: a record every round(1e-3 / 8.9e-6) = 112 steps.

@@ -47,8 +47,8 @@ TEST(PowerLawFit, RecoversAnExactPowerLawAndSkipsUnusablePoints) {
   EXPECT_NEAR(law.prefactor, 0.7, 1e-12);
   EXPECT_NEAR(law.exponent_error, 0.0, 1e-10);  // no scatter about an exact law
   EXPECT_NEAR(law.at(16.0), 0.7 / 4.0, 1e-12);
-  EXPECT_TRUE(std::isnan(fit_power_law(std::vector<double>{1.0}, std::vector<double>{1.0})
-                             .exponent));
+  EXPECT_TRUE(
+      std::isnan(fit_power_law(std::vector<double>{1.0}, std::vector<double>{1.0}).exponent));
 }
 
 TEST(StrainForRelativeError, FollowsTheInverseSquareRootLaw) {

@@ -9,3 +9,19 @@ add_executable(engine_tests
   mpi_test_main.cpp)
 target_link_libraries(engine_tests PRIVATE orowan_engine GTest::gtest)
 gtest_discover_tests(engine_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
+
+# Whole campaigns (bash drivers + /usr/bin/python3 h5py checks) under mpirun with 1, 2, 3 and 4
+# ranks, oversubscribed. Each works in its own temporary directory.
+find_program(OROWAN_H5DIFF h5diff)
+set(OROWAN_CAMPAIGN_TESTS
+  campaign_rank_counts    # identical /results for 1, 2, 4 ranks; master CPU < 2% of a core
+  campaign_kill_resume    # kill -9 of the whole job, twice, then resume: identical results
+  campaign_signal_resume  # SIGTERM/SIGINT/SIGUSR1: checkpoint, exit 3, resume: identical
+  campaign_refusals)      # unstable dt + blow-up, store in use, foreign store, extension
+string(REPLACE ";" " " OROWAN_MPIEXEC_FLAG_TEXT "${OROWAN_MPIEXEC_FLAGS}")
+foreach(test ${OROWAN_CAMPAIGN_TESTS})
+  add_test(NAME engine_${test}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${test}_test.sh $<TARGET_FILE:orowan>
+                   ${MPIEXEC_EXECUTABLE} "${OROWAN_MPIEXEC_FLAG_TEXT}" ${OROWAN_H5DIFF})
+  set_tests_properties(engine_${test} PROPERTIES LABELS "engine;mpi" TIMEOUT 600)
+endforeach()

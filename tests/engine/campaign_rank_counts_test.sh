@@ -1,5 +1,5 @@
 #!/bin/bash
-# The same campaign run with 1 rank (no mpirun: serial path), 2 ranks (1 worker) and 4 ranks
+# The same campaign (tests/engine/campaigns/engine_small.yaml) run with 1 rank (no mpirun: serial path), 2 ranks (1 worker) and 4 ranks
 # (3 workers) gives bit-identical /results (compare_results.py compares bytes; h5diff too);
 # every run is done, every shear series complete; h5py reads it (docs/read_store.py);
 # `orowan status` reports all done. The master's CPU use while 3 workers compute is measured
@@ -51,4 +51,14 @@ grep -q "10 total: 10 done, 0 interrupted, 0 pending, 0 failed" status.log ||
 layer=$("$PYTHON" -c "import h5py; print(h5py.File('four.h5', 'r')['provenance'].attrs['mpi_io_layer'].decode())")
 echo "MPI-IO layer recorded: $layer"
 [[ $layer == OMPIO* || $layer == ROMIO* ]] || fail "MPI-IO layer not recorded: '$layer'"
+
+# campaigns/tiny.yaml (two crystal sizes: the smaller runs' particle rows are NaN-padded), with
+# 1 and 3 ranks.
+tiny="$HERE/../../campaigns/tiny.yaml"
+if [[ -f $tiny ]]; then
+  run_ranks 1 "$tiny" --store tiny1.h5 >tiny1.log 2>&1 || { cat tiny1.log; fail "tiny, 1 rank"; }
+  run_ranks 3 "$tiny" --store tiny3.h5 >tiny3.log 2>&1 || { cat tiny3.log; fail "tiny, 3 ranks"; }
+  store_check tiny3.h5 counts pending=0 running=0 failed=0
+  compare_results tiny1.h5 tiny3.h5
+fi
 echo "PASS"

@@ -2,9 +2,10 @@
 # SIGTERM, SIGINT and SIGUSR1: every worker checkpoints at its next step and the campaign exits
 # cleanly with exit code 3 (commands.hpp), keeping everything stored; running it again resumes
 # and ends with /results bit-identical to the uninterrupted campaign.
-#   serial (no mpirun): SIGTERM, then SIGINT to the process;
 #   3 ranks: SIGUSR1 to mpirun (which forwards it to every rank; what Slurm sends), then
-#            SIGTERM to every rank.
+#            SIGTERM to every rank (SIGTERM to mpirun itself reaches the ranks too, but Open
+#            MPI's mpirun then exits 1 whatever the ranks return);
+#   serial (no mpirun): SIGTERM, then SIGINT to the process.
 # Usage: campaign_signal_resume_test.sh OROWAN MPIEXEC "MPIEXEC_FLAGS"
 OROWAN=$1 MPIEXEC=$2 MPIEXEC_FLAGS=$3
 source "$(dirname "$0")/campaign_test_lib.sh"
@@ -38,10 +39,10 @@ interrupt() {  # ranks, signal, target (job | ranks), runs done before the signa
   echo "SIG$signal to $target of $ranks rank(s): exit 3, $done_after runs done, checkpoints kept"
 }
 
-interrupt 1 TERM job 2
-interrupt 1 INT job 3
-interrupt 3 USR1 job 5
-interrupt 3 TERM ranks 6
+interrupt 3 USR1 job 2
+interrupt 3 TERM ranks 3
+interrupt 1 TERM job 4
+interrupt 1 INT job 5
 run_ranks 2 "$campaign" --store signalled.h5 >resume.log 2>&1 || { cat resume.log; fail "resume"; }
 store_check signalled.h5 counts done=10 failed=0 pending=0 running=0
 store_check signalled.h5 complete-series

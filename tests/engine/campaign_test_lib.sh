@@ -35,12 +35,17 @@ run_ranks() {
   fi
 }
 
-# Like run_ranks, in the background; sets JOB_PID.
+# Like run_ranks, in the background (no subshell between: signals reach the job); sets JOB_PID.
 start_ranks() {
   local ranks=$1
   shift
-  run_ranks "$ranks" "$@" &
-  JOB_PID=$!
+  if [[ $ranks == 1 ]]; then
+    "$OROWAN" run "$@" &
+  else
+    # shellcheck disable=SC2086
+    "$MPIEXEC" $MPIEXEC_FLAGS -np "$ranks" "$OROWAN" run "$@" &
+  fi
+  JOB_PID=$!  # orowan itself, or mpirun
   STARTED_PIDS+=("$JOB_PID")
 }
 
@@ -116,29 +121,32 @@ wait_for() {
   done
 }
 
-# Number of runs of STORE in state STATE (read while a campaign may be writing it).
+# Number of runs of STORE in state STATE (pending, running, done, failed), read with
+# `orowan status --summary` (fast, and safe while a campaign writes the store).
 count_runs() {
-  HDF5_USE_FILE_LOCKING=FALSE "$PYTHON" -c "
-import sys, h5py, numpy
-try:
-    f = h5py.File('$1', 'r')
-except OSError:
-    print(0); sys.exit()
-print(int(numpy.sum(f['results/runs/status'][()] == {'pending': 0, 'running': 1, 'done': 2, 'failed': 3}['$2'])))"
+  local line
+  line=$("$OROWAN" status --summary "$1" 2>/dev/null | grep '^runs') || { echo 0; return; }
+  # "runs      10 total: 5 done, 3 running, 2 pending, 0 failed" (running: "interrupted" if dead)
+  local state=$2
+  [[ $state == running ]] && state='(running|interrupted)'
+  echo "$line" | grep -oE "[0-9]+ $state" | grep -oE '^[0-9]+' || echo 0
 }
 
 # True once STORE shows at least N runs done, one running, and a checkpoint file written since
 # MARKER (a file touched when the job started), i.e. a run in flight has been checkpointed.
+# Fails the test if job JOB_PID ended before that.
 some_done_and_checkpointed() {
-  local store=$1 done_at_least=$2 marker=${3:-}
+  local store=$1 done_at_least=$2 marker=$3
+  kill -0 "$JOB_PID" 2>/dev/null || fail "the job ended before the point to interrupt it"
   [[ -f $store ]] || return 1
-  [[ $(count_runs "$store" done) -ge $done_at_least ]] || return 1
-  [[ $(count_runs "$store" running) -ge 1 ]] || return 1
-  if [[ -n $marker ]]; then
-    [[ -n $(find "$store.checkpoints" -maxdepth 1 -name '*.h5' -newer "$marker" 2>/dev/null) ]]
-  else
-    compgen -G "$store.checkpoints/*.h5" >/dev/null
-  fi
+  [[ -n $(find "$store.checkpoints" -maxdepth 1 -name '*.h5' -newer "$marker" 2>/dev/null) ]] ||
+    return 1
+  local line
+  line=$("$OROWAN" status --summary "$store" 2>/dev/null | grep '^runs') || return 1
+  local done_now running_now
+  done_now=$(echo "$line" | grep -oE '[0-9]+ done' | grep -oE '^[0-9]+')
+  running_now=$(echo "$line" | grep -oE '[0-9]+ running' | grep -oE '^[0-9]+' || echo 0)
+  [[ $done_now -ge $done_at_least && $running_now -ge 1 ]]
 }
 
 compare_results() { "$PYTHON" "$HERE/compare_results.py" "$1" "$2"; }

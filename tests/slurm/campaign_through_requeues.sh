@@ -7,16 +7,19 @@
 #
 # What it does, on a private single-node Slurm (tests/slurm/local_cluster.sh) in a temp dir:
 #   1. a job with a campaign file that does not exist ends FAILED with exit 2, not requeued;
+#      a job whose every segment fails without progress (fault injection: OROWAN=false) is
+#      requeued, and given up after OROWAN_MAX_STALLED = 2 segments: FAILED, exit 1;
 #   2. campaigns/tiny.yaml, its shear runs made 10 times longer (200,000 steps, a few seconds
 #      each, so that a stop lands in the middle of runs), run straight through:
 #      `mpirun -np 3 orowan run tiny.yaml`;
-#   3. the same campaign as one Slurm job of 3 tasks with a 2 minute limit and the time-limit
+#   3. the same campaign as one Slurm job of 3 tasks with a 3 minute limit and the time-limit
 #      warning at 60 s (--signal=B:USR1@60). Twice, 1.5 s after the segment's first progress
 #      (the store or a checkpoint changed: orowan is computing and handles signals), the test
 #      sends the warning on demand (`scancel -s USR1 -b`), and after each requeue removes the
-#      requeue delay (`scontrol update StartTime=now`). (Slurm would send the time-limit
-#      warning itself 30 to 60 s into a segment, at its first 30 s periodic check with at most
-#      60 + 30 s left; these segments are shorter.) The job must end COMPLETED, exit 0, with
+#      requeue delay (`scontrol update StartTime=now`). (Slurm sends the warning itself "up to
+#      60 seconds earlier than specified" (sbatch(1)), so 60 s into a segment at the earliest;
+#      these segments are shorter, and never signalled during MPI start-up, when a SIGUSR1
+#      would kill a rank.) The job must end COMPLETED, exit 0, with
 #      Restarts >= 2, every segment but the last ending in orowan's checkpoint-and-exit (exit
 #      3), each stopped segment leaving the checkpoint of a run in progress;
 #   4. `h5diff reference slurm /results /results` finds no difference (h5diff without -d/-p
@@ -46,6 +49,7 @@ source_dir=$(realpath "$2")
 sbatch_script=$source_dir/slurm/campaign.sbatch
 tiny=$source_dir/campaigns/tiny.yaml
 
+export PATH=$PATH:/usr/sbin:/sbin  # the daemons live there
 missing=()
 for program in slurmctld slurmd sbatch scontrol scancel sinfo munged mungekey munge; do
   command -v "$program" >/dev/null || missing+=("$program")
@@ -54,14 +58,14 @@ done
   skip "Slurm/munge not installed (no ${missing[*]}); scripts/setup --with-slurm installs" \
     "slurmctld slurmd slurm-client munge"
 (($(id -u) == 0)) || skip "the local Slurm needs root (SlurmUser=root, munged as munge)"
-for program in mpirun h5diff h5dump ss; do
+for program in mpirun h5diff h5dump; do
   command -v "$program" >/dev/null || fail "$program not found (scripts/setup installs it)"
 done
 [[ -x $orowan ]] || fail "no orowan binary at $orowan"
 [[ -f $tiny ]] || fail "no campaign $tiny"
 [[ -f $sbatch_script ]] || fail "no $sbatch_script"
 
-# shellcheck source=local_cluster.sh
+# shellcheck source-path=SCRIPTDIR source=local_cluster.sh
 source "$source_dir/tests/slurm/local_cluster.sh"
 
 work=$(mktemp -d /tmp/orowan-slurm-test.XXXXXX)
@@ -100,9 +104,11 @@ cleanup() {
   local status=$?
   trap - EXIT
   if [[ -n ${SLURM_CONF:-} ]]; then
-    scancel --full --signal=KILL --user=root 2>/dev/null
+    # (timeout: a controller that never came up would make them retry for minutes)
+    timeout 20 scancel --full --signal=KILL --user=root 2>/dev/null
     # shellcheck disable=SC2016  # evaluated later, by local_cluster_wait_for
-    local_cluster_wait_for '[[ -z $(squeue -h -t running,completing 2>/dev/null) ]]' 30
+    local_cluster_wait_for \
+      '[[ -z $(timeout 5 squeue -h -t running,completing 2>/dev/null) ]]' 30
   fi
   local_cluster_stop
   local pid leftovers
@@ -148,9 +154,11 @@ wait_for_state() {
   done
   return 1
 }
-# A requeued job waits cred_expire + 1 s before it may start again. Its old credential is
-# revoked with a one-second resolution, so a restart in the same second is refused ("Job
-# credential revoked") and fails the job: wait two seconds, then start it now.
+# A requeued job may start again only once its old credential has expired (cred_expire: 10 s
+# on this cluster; it restarted 27 s after the requeue by itself, at the scheduler's next
+# pass). That credential is revoked with a one-second resolution, so a restart within the same
+# second is refused ("Job credential revoked") and fails the job: wait two seconds, then start
+# it now.
 start_requeued_job_now() {
   local job=$1
   wait_for_state "$job" "PENDING|RUNNING|COMPLETED|FAILED" 60 || fail "job $job stuck after requeue"
@@ -159,6 +167,19 @@ start_requeued_job_now() {
   # Refused only if the job has started by itself meanwhile.
   scontrol update JobId="$job" StartTime=now ||
     [[ $(job_field "$job" JobState) != PENDING ]] || fail "scontrol update StartTime=now failed"
+}
+# Waits up to $2 seconds for the job to end, starting it at once whenever it is requeued.
+wait_for_end() {
+  local job=$1 seconds=$2
+  local deadline=$((SECONDS + seconds))
+  while ((SECONDS < deadline)); do
+    case $(job_field "$job" JobState) in
+      FAILED | COMPLETED | CANCELLED | TIMEOUT) return 0 ;;
+      PENDING) start_requeued_job_now "$job" ;;
+    esac
+    sleep 0.3
+  done
+  return 1
 }
 # A digest of what changes when the campaign moves forward (as in slurm/campaign.sbatch): the
 # run table's status and steps_done columns and the checkpoint files.
@@ -185,7 +206,7 @@ mkdir -p "$work/bad"
 bad_job=$(OROWAN=$orowan sbatch --parsable --chdir="$work/bad" --ntasks=1 --mem-per-cpu=100M \
   --time=1 --output="$work/bad/job.out" "$sbatch_script" no-such-campaign.yaml) ||
   fail "sbatch refused the job"
-wait_for_state "$bad_job" "FAILED|COMPLETED|CANCELLED|TIMEOUT" 60 ||
+wait_for_end "$bad_job" 60 ||
   fail "job $bad_job with a missing campaign did not end: $(job_field "$bad_job" JobState)"
 [[ $(job_field "$bad_job" JobState) == FAILED && $(job_field "$bad_job" ExitCode) == 2:0 &&
   $(job_field "$bad_job" Restarts) == 0 ]] ||
@@ -193,6 +214,22 @@ wait_for_state "$bad_job" "FAILED|COMPLETED|CANCELLED|TIMEOUT" 60 ||
     "$(job_field "$bad_job" ExitCode) restarts $(job_field "$bad_job" Restarts); expected" \
     "FAILED, 2:0, 0 ($(cat "$work/bad/job.out"))"
 note "a missing campaign: job FAILED with exit 2 and no requeue, as expected"
+
+mkdir -p "$work/stalled"
+cp "$tiny" "$work/stalled/tiny.yaml"
+stalled_job=$(OROWAN=$(type -P false) OROWAN_MAX_STALLED=2 sbatch --parsable \
+  --chdir="$work/stalled" --ntasks=1 --mem-per-cpu=100M --time=1 \
+  --output="$work/stalled/job.out" "$sbatch_script" tiny.yaml) || fail "sbatch refused the job"
+wait_for_end "$stalled_job" 90 ||
+  fail "job $stalled_job failing without progress did not end: $(job_field "$stalled_job" JobState)"
+if ! [[ $(job_field "$stalled_job" JobState) == FAILED &&
+  $(job_field "$stalled_job" ExitCode) == 1:0 && $(job_field "$stalled_job" Restarts) == 1 ]] ||
+  ! grep -q 'giving up: 2 segments in a row made no progress' "$work/stalled/job.out"; then
+  fail "job failing without progress: state $(job_field "$stalled_job" JobState) exit" \
+    "$(job_field "$stalled_job" ExitCode) restarts $(job_field "$stalled_job" Restarts);" \
+    "expected FAILED, 1:0, 1 ($(cat "$work/stalled/job.out"))"
+fi
+note "segments without progress: requeued once, given up after the second, as expected"
 
 # 2. The reference: straight through.
 mkdir -p "$work/reference" "$work/slurm"
@@ -211,7 +248,7 @@ note "reference done in $((SECONDS - reference_started)) s"
 
 # 3. Through Slurm, interrupted and requeued.
 job=$(OROWAN=$orowan sbatch --parsable --chdir="$work/slurm" --ntasks=3 --mem-per-cpu=200M \
-  --time=2 --signal=B:USR1@60 --output="$work/slurm/job.out" "$sbatch_script" tiny.yaml) ||
+  --time=3 --signal=B:USR1@60 --output="$work/slurm/job.out" "$sbatch_script" tiny.yaml) ||
   fail "sbatch refused the job"
 note "submitted job $job"
 slurm_store=$work/slurm/$store_name

@@ -11,17 +11,20 @@
 # Nothing is shared with a system Slurm or munge: munged gets its own key and socket
 # (AuthInfo=socket=...), the daemons listen on free ports picked at start, state, spool, logs
 # and pid files live in DIR. Needs root (SlurmUser=root, munged runs as the munge user) and
-# the Debian 12 packages slurmctld slurmd slurm-client munge. No systemd is involved: this is
-# the bring-up measured in /work/shared/NOTES.md ("Slurm 22.05 on localhost").
+# the Debian 12 packages slurmctld slurmd slurm-client munge (Slurm 22.05). No systemd is
+# involved: up and idle in about a second. cred_expire=10 shortens the requeue delay (the
+# default 120 s is the credential lifetime of the old job).
 
 local_cluster_pids=()
 
-# Prints a TCP port on 127.0.0.1 that nothing listens on.
+# Prints a TCP port that no socket uses (from /proc/net/tcp*: no iproute2 needed).
 local_cluster_free_port() {
-  local port
+  local port hex
   for _ in $(seq 200); do
     port=$((20000 + RANDOM % 40000))
-    if ! ss -Htln "sport = :$port" | grep -q .; then
+    hex=$(printf '%04X' "$port")
+    if ! awk 'NR > 1 { print $2 }' /proc/net/tcp /proc/net/tcp6 2>/dev/null |
+      grep -qi ":$hex\$"; then
       echo "$port"
       return 0
     fi

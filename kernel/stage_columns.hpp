@@ -1,0 +1,17 @@
+#pragma once
+// What a staged contact law passes from one stage to the next (hertz_mindlin_tsuji.hpp), for a
+// block of pairs: one column per quantity, column `field` of row `row` at
+// data[field * Rows + row]. Rows is a compile-time constant, so every column is a fixed offset
+// from one base address: the vectorised stages need one register for all of them.
+
+#include <cstddef>
+
+namespace orowan::kernel {
+
+template <std::size_t Rows>
+struct StageColumns {
+  double* data;
+  double& operator()(std::size_t field, std::size_t row) const { return data[field * Rows + row]; }
+};
+
+}  // namespace orowan::kernel

@@ -1,0 +1,50 @@
+#!/bin/bash
+# What `orowan run` refuses or treats specially, each with its exit code (app/commands.hpp):
+#   - a campaign with a time step beyond the stability bound: exit 2 before any MPI work; with
+#     --allow-unstable-time-step it runs, the run that blows up is marked failed with its step
+#     and reason, its shear runs fail with it, and every other run finishes (exit 0);
+#   - a different campaign pointed at an existing store: exit 2, naming what differs;
+#   - a second `orowan run` on a store in use: exit 4, naming the holder's pid;
+#   - new grid values: the store is extended and only the new runs run; its /results equal
+#     those of the extended campaign run from scratch.
+# Usage: campaign_refusals_test.sh OROWAN MPIEXEC "MPIEXEC_FLAGS"
+OROWAN=$1 MPIEXEC=$2 MPIEXEC_FLAGS=$3
+source "$(dirname "$0")/campaign_test_lib.sh"
+small="$CAMPAIGNS/engine_small.yaml"
+
+# Unstable time step.
+expect_exit 2 unstable.log run_ranks 2 "$CAMPAIGNS/engine_blowup.yaml" --store blowup.h5
+grep -q "time_step.*stability bound" unstable.log || { cat unstable.log; fail "no time-step message"; }
+[[ ! -e blowup.h5 ]] || fail "a refused campaign created its store"
+expect_exit 0 blowup.log run_ranks 2 "$CAMPAIGNS/engine_blowup.yaml" --store blowup.h5 \
+  --allow-unstable-time-step
+store_check blowup.h5 counts done=3 failed=3 pending=0 running=0
+store_check blowup.h5 failed-with "escaped the walls"
+store_check blowup.h5 complete-series
+grep -q "FAILED at step" blowup.log || fail "the failure is not logged"
+
+# A store in use.
+touch started.marker
+start_ranks 3 "$small" --store busy.h5 >busy.log 2>&1
+wait_for 60 some_done_and_checkpointed busy.h5 0 started.marker
+expect_exit 4 second.log run_ranks 1 "$small" --store busy.h5
+grep -q "in use.*pid" second.log || { cat second.log; fail "no 'in use' message"; }
+wait_job "$JOB_PID" || { cat busy.log; fail "the first campaign did not finish"; }
+store_check busy.h5 counts done=10 failed=0
+
+# A foreign campaign on a complete store.
+expect_exit 2 foreign.log run_ranks 2 "$CAMPAIGNS/engine_foreign.yaml" --store busy.h5
+grep -q "holds another campaign.*density" foreign.log || { cat foreign.log; fail "no foreign message"; }
+store_check busy.h5 counts done=10 failed=0  # untouched
+
+# Extension: 4 new shear runs (a new shear rate) added to the complete store.
+expect_exit 0 extend.log run_ranks 3 "$CAMPAIGNS/engine_small_extended.yaml" --store busy.h5
+grep -q "extending the campaign" extend.log || { cat extend.log; fail "not extended"; }
+ran=$(grep -c "): done in" extend.log)
+[[ $ran == 4 ]] || { cat extend.log; fail "the extension ran $ran runs, expected the 4 new ones"; }
+[[ -f busy.h5.previous ]] || fail "the store before the extension is not kept"
+store_check busy.h5 counts done=14 failed=0
+run_ranks 2 "$CAMPAIGNS/engine_small_extended.yaml" --store scratch.h5 >scratch.log 2>&1 ||
+  { cat scratch.log; fail "extended campaign from scratch"; }
+compare_results scratch.h5 busy.h5
+echo "PASS"
