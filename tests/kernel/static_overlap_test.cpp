@@ -123,8 +123,10 @@ TEST(StaticOverlap, MindlinSpringOnGivenHistory) {
     const double expected_t = -c.spring() * s;
     EXPECT_NEAR(along_t / expected_t, 1.0, relative_tolerance) << c.overlap << " " << c.angle;
     EXPECT_NEAR(along_n / c.normal_force(), 1.0, relative_tolerance);
-    EXPECT_EQ(hx, s * c.tx());
-    EXPECT_EQ(hy, s * c.ty());
+    // Unchanged up to rounding: the kernel stores h in the contact frame (n, t) and rotates it
+    // back, which may move its last bits (a few ulp of s).
+    EXPECT_NEAR(hx, s * c.tx(), 1e-14 * s);
+    EXPECT_NEAR(hy, s * c.ty(), 1e-14 * s);
     // n x F_t = (n x t) F.t = F.t (n x t = +z).
     const double arm = 0.5 * c.material.diameter - 0.5 * c.overlap;
     EXPECT_NEAR(f.torque / (-arm * expected_t), 1.0, relative_tolerance);
