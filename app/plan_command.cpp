@@ -4,6 +4,9 @@
 // the batch-job shape for a cluster (engine/campaign/job_shape.hpp). `--calibrate` times the
 // kernel here and prints the speeds the cost model should hold.
 
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -11,9 +14,6 @@
 #include <optional>
 #include <string>
 #include <thread>
-
-#include <fmt/format.h>
-#include <spdlog/spdlog.h>
 
 #include "app/commands.hpp"
 #include "engine/campaign/campaign.hpp"
@@ -57,8 +57,7 @@ std::string describe(const engine::PlannedRun& run) {
 
 void print_runs(const engine::RunPlan& plan) {
   fmt::print("{:>5} {:16} {:>10} {:>4} {:>4} {:>6} {:>4} {:>10} {:>7} {:>9} {:>10}\n", "index",
-             "id", "kind", "N_x", "N_y", "alpha", "e", "shear_rate", "mu_p", "steps",
-             "core-s");
+             "id", "kind", "N_x", "N_y", "alpha", "e", "shear_rate", "mu_p", "steps", "core-s");
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
     const engine::PlannedRun& run = plan.runs[i];
     const bool shear = run.kind == engine::RunKind::shear;
@@ -66,8 +65,7 @@ void print_runs(const engine::RunPlan& plan) {
                run.id, shear ? "shear" : "relaxation", run.scene.shape.cells_x,
                run.scene.shape.rows, run.scene.shape.alpha, run.scene.restitution,
                shear ? fmt::format("{}", run.shear.shear_rate) : "-",
-               shear ? fmt::format("{}", run.shear.friction) : "-", run.steps,
-               run.estimated_cost);
+               shear ? fmt::format("{}", run.shear.friction) : "-", run.steps, run.estimated_cost);
   }
   fmt::print("\n");
 }
@@ -107,9 +105,9 @@ void print_cluster(const PlanOptions& options, const engine::RunPlan& plan,
              shape.compute_core_hours, shape.allocated_core_hours,
              100.0 * shape.compute_core_hours / shape.allocated_core_hours);
   const engine::PlannedRun& longest = plan.runs[shape.schedule.longest_run];
-  const double checkpoint_seconds =
-      longest.estimated_cost * static_cast<double>(campaign.protocol.checkpoint_interval) /
-      static_cast<double>(longest.steps);
+  const double checkpoint_seconds = longest.estimated_cost *
+                                    static_cast<double>(campaign.protocol.checkpoint_interval) /
+                                    static_cast<double>(longest.steps);
   fmt::print(
       "  checkpoints:    every {} steps = {} of the longest run (what a crash can lose; the "
       "time-limit signal loses nothing)\n",
@@ -128,8 +126,8 @@ void print_plan(const PlanOptions& options, const engine::Campaign& campaign,
                 const engine::RunPlan& plan, const engine::KernelSpeed& speed) {
   double relaxation_particle_steps = 0.0, shear_particle_steps = 0.0, core_seconds = 0.0;
   for (const engine::PlannedRun& run : plan.runs) {
-    (run.kind == engine::RunKind::relaxation ? relaxation_particle_steps
-                                             : shear_particle_steps) += engine::particle_steps(run);
+    (run.kind == engine::RunKind::relaxation ? relaxation_particle_steps : shear_particle_steps) +=
+        engine::particle_steps(run);
     core_seconds += run.estimated_cost;
   }
   fmt::print("campaign '{}' from {} (store {})\n", campaign.name, campaign.source_path,
@@ -141,18 +139,20 @@ void print_plan(const PlanOptions& options, const engine::Campaign& campaign,
              shear_particle_steps);
   fmt::print("estimated cost:  {:.4g} core-hours = {} on one core\n", core_seconds / 3600.0,
              duration(core_seconds));
-  fmt::print("  (kernel speed per core: {:.3g} particle-steps/s frictionless, {:.3g} with "
-             "friction; engine/campaign/cost_model.hpp)\n",
-             speed.frictionless, speed.frictional);
+  fmt::print(
+      "  (kernel speed per core: {:.3g} particle-steps/s frictionless, {:.3g} with "
+      "friction; engine/campaign/cost_model.hpp)\n",
+      speed.frictionless, speed.frictional);
   print_by_size(plan);
 
   const engine::ScheduleEstimate schedule = engine::estimate_schedule(plan, options.cores);
   const engine::PlannedRun& longest = plan.runs[schedule.longest_run];
   fmt::print("longest run:     {} = {} ({:.3g} particle-steps)\n", describe(longest),
              duration(longest.estimated_cost), engine::particle_steps(longest));
-  fmt::print("longest chain:   {} (a relaxation and its longest shear run: no core count is "
-             "faster)\n",
-             duration(schedule.critical_path));
+  fmt::print(
+      "longest chain:   {} (a relaxation and its longest shear run: no core count is "
+      "faster)\n",
+      duration(schedule.critical_path));
 
   fmt::print("\nlaunch on {} core{}:  mpirun -np {} orowan run {}\n", options.cores,
              options.cores == 1 ? "" : "s", options.cores + 1, campaign.source_path);
@@ -215,8 +215,9 @@ void add_plan_command(CLI::App& app, int& exit_code) {
       "plan", "The runs of a campaign and what they cost, and how to launch it.");
   command->add_option("campaign", options->campaign_path, "campaign file (YAML, campaigns/)")
       ->check(CLI::ExistingFile);
-  command->add_option("--cores,-c", options->cores,
-                      "cores to compute on (one worker each; the master idles)")
+  command
+      ->add_option("--cores,-c", options->cores,
+                   "cores to compute on (one worker each; the master idles)")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   command

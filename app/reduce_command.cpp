@@ -1,19 +1,20 @@
 // `orowan reduce STORE`: steady values, fits and figures of a campaign's store (reduce/,
 // docs/reduce.md). The store is opened serially, after the campaign.
 
+#include <spdlog/spdlog.h>
+
 #include <filesystem>
-#include <memory>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <spdlog/spdlog.h>
-
 #include "app/commands.hpp"
 #include "engine/campaign/campaign.hpp"
 #include "engine/hdf5/error.hpp"
+#include "engine/store/lock_file.hpp"
 #include "reduce/figure_script.hpp"
 #include "reduce/reduction.hpp"
 #include "reduce/reduction_report.hpp"
@@ -50,6 +51,18 @@ int reduce(const ReduceArguments& arguments) {
   }
   options.plateau.restitution = arguments.plateau_restitution;
 
+  // The campaign's own lock (engine/store/lock_file.hpp): no campaign writes the store while it
+  // is reduced and written into, and a running one makes `reduce` refuse.
+  std::optional<engine::LockFile> lock;
+  try {
+    lock.emplace(engine::LockFile::acquire(arguments.store + ".lock"));
+  } catch (const engine::StoreBusy& error) {
+    spdlog::error(
+        "{}: a campaign is running on it ({}); reduce it when the campaign ends, or "
+        "reduce a copy",
+        arguments.store, error.what());
+    return store_busy;
+  }
   reduce::Reduction reduction;
   try {
     reduction = reduce::reduce_store(arguments.store, options);
@@ -66,9 +79,10 @@ int reduce(const ReduceArguments& arguments) {
   std::cout << reduce::format_report(reduction) << std::flush;
 
   reduce::write_reduction(arguments.store, reduction);
-  const std::string csv = arguments.csv.empty() ? beside_store(arguments.store, ".reduced.csv")
-                                                : arguments.csv;
+  const std::string csv =
+      arguments.csv.empty() ? beside_store(arguments.store, ".reduced.csv") : arguments.csv;
   reduce::write_csv(csv, reduction.runs);
+  lock->release();
   spdlog::info("reduced table: {}:/results/reduced and {}", arguments.store, csv);
 
   if (arguments.no_figures) return done;
@@ -98,8 +112,9 @@ void add_reduce_command(CLI::App& app, int& exit_code) {
   command->add_option("store", arguments->store, "HDF5 store of a campaign")
       ->required()
       ->check(CLI::ExistingFile);
-  command->add_option("--window", arguments->window,
-                      "final fraction of each recorded series averaged for steady values")
+  command
+      ->add_option("--window", arguments->window,
+                   "final fraction of each recorded series averaged for steady values")
       ->capture_default_str()
       ->check(CLI::Validator(
           [](const std::string& text) {
@@ -109,8 +124,9 @@ void add_reduce_command(CLI::App& app, int& exit_code) {
                                                          : std::string("must be in (0, 1]");
           },
           "in (0, 1]"));
-  command->add_option("--regime-threshold", arguments->regime_threshold,
-                      "single-dislocation regime: N(6-Z) alpha^{3/2} <= this")
+  command
+      ->add_option("--regime-threshold", arguments->regime_threshold,
+                   "single-dislocation regime: N(6-Z) alpha^{3/2} <= this")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command->add_option("--csv", arguments->csv,
@@ -118,11 +134,13 @@ void add_reduce_command(CLI::App& app, int& exit_code) {
   command->add_option("--figures", arguments->figures,
                       "directory of the figures (PNG and PDF) [default: STORE's name + _figures]");
   command->add_flag("--no-figures", arguments->no_figures, "skip the figures");
-  command->add_option("--plateau-size", arguments->plateau_size,
-                      "plateau fit only over this size, e.g. --plateau-size 400 40")
+  command
+      ->add_option("--plateau-size", arguments->plateau_size,
+                   "plateau fit only over this size, e.g. --plateau-size 400 40")
       ->expected(2);
-  command->add_option("--plateau-restitution", arguments->plateau_restitution,
-                      "plateau fit only over this nominal e")
+  command
+      ->add_option("--plateau-restitution", arguments->plateau_restitution,
+                   "plateau fit only over this nominal e")
       ->check(CLI::Range(0.0, 1.0));
   command->callback([arguments, &exit_code] { exit_code = reduce(*arguments); });
 }

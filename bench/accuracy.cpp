@@ -308,8 +308,8 @@ int main(int argc, char** argv) {
       "Speed against error: the reference bicrystal ((100,40), alpha 0.05, e 0.4) sheared at "
       "rates 0.3 and 1 /s with mu_p 0 and 0.1 at time steps 0.5, 1, 1.5, 2, 3, 4, ... x 8.9e-6 s "
       "until a run fails; steady values, their errors and deviations, speed, and the error of "
-      "mu_b against run length (bench/accuracy.md). The full report takes ~30 min on one idle "
-      "core."};
+      "mu_b against run length (bench/accuracy.md). The full report's budget is printed first "
+      "(~14-31 min on one core)."};
   app.add_option("--scale", options.scale,
                  "fraction of the full run lengths (relaxation, strains, record spacing), e.g. "
                  "0.02 for a check of the pipeline (> 1 for longer runs)")

@@ -134,6 +134,7 @@ struct PlannedShearRun {
   double strain = 0.0;
   long steps = 0;
   double core_seconds = 0.0;  // estimated at the calibrated kernel speed
+  bool extra_path = false;    // a run of another kernel path (accuracy_paths.hpp)
 };
 
 struct AccuracyBudget {
@@ -158,9 +159,11 @@ inline AccuracyBudget accuracy_budget(
   budget.relaxation_core_seconds = engine::core_seconds(
       particles, static_cast<double>(budget.relaxation_steps), /*frictional=*/false, speed);
   const double bound = linear_stability_multiplier(plan);
-  const auto add = [&](const ShearCase& c, double multiplier, double strain, bool frictional) {
+  const auto add = [&](const ShearCase& c, double multiplier, double strain, bool frictional,
+                       bool extra_path) {
     PlannedShearRun run{c, multiplier, strain,
                         shear_steps(plan, c.shear_rate, plan.time_step(multiplier), strain)};
+    run.extra_path = extra_path;
     run.core_seconds =
         engine::core_seconds(particles, static_cast<double>(run.steps), frictional, speed);
     budget.runs.push_back(run);
@@ -169,11 +172,11 @@ inline AccuracyBudget accuracy_budget(
     for (const double m : sweep_multipliers(plan)) {
       if (m > bound) break;
       add(c, m, m == plan.default_multiplier ? plan.run_length_strain : plan.sweep_strain,
-          c.friction > 0.0);
+          c.friction > 0.0, false);
     }
   }
   for (const ShearCase& c : extra_runs)
-    add(c, plan.default_multiplier, plan.sweep_strain, /*frictional=*/true);
+    add(c, plan.default_multiplier, plan.sweep_strain, /*frictional=*/true, /*extra_path=*/true);
   budget.total_core_seconds = budget.relaxation_core_seconds;
   for (const PlannedShearRun& run : budget.runs) budget.total_core_seconds += run.core_seconds;
   return budget;

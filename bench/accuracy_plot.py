@@ -127,6 +127,7 @@ def plot_speed(axis, runs, colours):
 
 def plot_run_length(axis, run_length, exponents, colours):
     laws = {(case_key(r), number(r["window_fraction"])): r for r in exponents}
+    plotted = []
     for key, rows in by_case(run_length).items():
         for fraction, style in ((0.2, "-"), (0.5, "--")):
             sel = [r for r in rows if abs(number(r["window_fraction"]) - fraction) < 1e-9]
@@ -134,6 +135,7 @@ def plot_run_length(axis, run_length, exponents, colours):
                 continue
             strain = [number(r["run_strain"]) for r in sel]
             relative = [number(r["mu_b_error"]) / abs(number(r["mu_b"])) for r in sel]
+            plotted.extend(zip(strain, relative))
             filled = [r["mu_b_reliable"] == "1" for r in sel]
             axis.plot(strain, relative, linestyle="none", color=colours[key], marker="o",
                       mfc="none")
@@ -147,12 +149,12 @@ def plot_run_length(axis, run_length, exponents, colours):
                 axis.plot(strain, [a * s**p / mean for s in strain], linestyle=style,
                           color=colours[key],
                           label=f"{case_label(key)}, {fraction:.0%}: p = {p:.2f}")
-    xmin, xmax = axis.get_xlim()
-    ymin, ymax = axis.get_ylim()
-    guide = [xmin, xmax]
-    anchor = math.sqrt(ymin * ymax) if ymin > 0 else 1.0
-    axis.plot(guide, [anchor * (x / guide[0]) ** -0.5 for x in guide], color="grey",
-              linewidth=0.8, linestyle=":", label=r"strain$^{-1/2}$")
+    points = [(s, e) for s, e in plotted if s > 0 and e > 0 and math.isfinite(e)]
+    if points:  # a strain^-1/2 guide from the largest error at the shortest run
+        xmin, xmax = min(s for s, _ in points), max(s for s, _ in points)
+        start = max(e for s, e in points if s == xmin)
+        axis.plot([xmin, xmax], [start, start * (xmax / xmin) ** -0.5], color="grey",
+                  linewidth=0.8, linestyle=":", label=r"strain$^{-1/2}$")
     axis.set_xscale("log")
     axis.set_yscale("log")
     axis.set_xlabel("strain of the run at dt$_0$")

@@ -118,8 +118,9 @@ inline void print_budget(const AccuracyPlan& plan, const AccuracyBudget& budget,
   fmt::print("  {:>8} {:>6} {:>6} {:>8} {:>12} {:>9}\n", "rate", "mu_p", "m", "strain", "steps",
              "core-s");
   for (const PlannedShearRun& run : budget.runs) {
-    fmt::print("  {:>8} {:>6} {:>6} {:>8.3g} {:>12} {:>9.0f}\n", run.shear_case.shear_rate,
-               run.shear_case.friction, run.multiplier, run.strain, run.steps, run.core_seconds);
+    fmt::print("  {:>8} {:>6} {:>6} {:>8.3g} {:>12} {:>9.0f}{}\n", run.shear_case.shear_rate,
+               run.shear_case.friction, run.multiplier, run.strain, run.steps, run.core_seconds,
+               run.extra_path ? "  (other kernel path, at the frictional speed)" : "");
   }
   fmt::print(
       "  total ~{:.0f} core-s = {:.1f} min on one idle core (runs above the stability "

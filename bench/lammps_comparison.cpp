@@ -2,8 +2,8 @@
 //
 //   1. build the default bicrystal ((100,40), alpha 0.05, e 0.4) and relax it with orowan;
 //   2. for mu_p = 0 and mu_p = 0.1: shear the relaxed crystal at rate 1 for the same number of
-//      steps with orowan, then with LAMMPS (Debian `lmp`, serial, skin 0.3 d, newton off:
-//      its best settings here, NOTES.md);
+//      steps with orowan (skin 0.5 d, its default), then with LAMMPS (Debian `lmp`, serial,
+//      skin 0.3 d, newton off: its best settings here, NOTES.md);
 //   3. print particle-steps per second of each (particles incl. walls x steps / time: orowan's
 //      wall time of advance(), LAMMPS' "Loop time"), a side-by-side check that both produced the
 //      same state (sigma_yy and mu_b = -sigma_xy / sigma_yy at the last step), and end with one
@@ -95,6 +95,10 @@ CaseResult run_case(const Simulation& relaxed, double friction, const Options& o
   // LAMMPS on the same relaxed state, observables at steps 0 and N only.
   orowan::reference::LammpsJob job;
   job.scene = relaxed.scene();
+  // LAMMPS at its own best skin here (0.3 d, NOTES.md), not orowan's 0.5 d: each code is timed
+  // at the settings that are fastest for it. The skin changes when lists are rebuilt, never the
+  // forces, so both still integrate the same trajectory.
+  job.scene.skin_fraction = 0.3;
   job.particles = relaxed.particles();
   job.box = relaxed.box();
   job.protocol = orowan::kernel::WallProtocol::shear;
@@ -162,7 +166,7 @@ int main(int argc, char** argv) {
       spdlog::error("LAMMPS executable 'lmp' not on PATH; install it: apt-get install lammps");
       return 1;
     }
-    const orowan::kernel::Scene scene;  // (100,40), alpha 0.05, e 0.4, dt 8.9e-6, skin 0.3 d
+    const orowan::kernel::Scene scene;  // (100,40), alpha 0.05, e 0.4, dt 8.9e-6, skin 0.5 d
     Simulation relaxed{scene};
     spdlog::info("relaxing ({},{}) alpha {} e {}: {} particles ({} mobile), {} steps",
                  scene.shape.cells_x, scene.shape.rows, scene.shape.alpha, scene.restitution,

@@ -3,7 +3,7 @@
 # 6 relaxations and 84 shear runs; with the cost model of engine/campaign/cost_model.hpp
 # (8.0e7 particle-steps/s per core frictionless, 3.2e7 with friction) they cost about
 # 13 core-minutes, i.e. about 6.5 minutes on 2 cores (`orowan plan campaigns/demo.yaml
-# --cores 2` prints the current estimate; run one by one with the kernel they took 11
+# --cores 2` prints the current estimate; run one by one with the kernel they took 13.2
 # core-minutes here). Format: docs/campaigns.md.
 #
 # How the grid keeps the physics of campaigns/paper.yaml at a fraction of its cost:

@@ -23,8 +23,9 @@ protocol:
   # (0.003/s, a pass every ~9.4 s at N_y = 40) and a series of 8 doubles x 12 observables x
   # 4992 runs x 1123 records = 0.5 GB in the store.
   record_interval: 10000
-  # Every 0.5e6 steps = 4.45 s of simulated time: about 10 min of the largest frictional run
-  # (16821 particles), the most a crash (not a time limit) can lose.
+  # Every 0.5e6 steps = 4.45 s of simulated time: a few minutes of computing in the largest
+  # frictional run (16821 particles; `orowan plan --walltime` prints it), the most a crash
+  # (not a time limit, which checkpoints at once) can lose.
   checkpoint_interval: 500000
 
 grid:

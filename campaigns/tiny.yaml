@@ -1,6 +1,6 @@
 # A tiny campaign for tests (the MPI, resume and Slurm tests run it many times): 2 relaxations
-# and 8 shear runs, with and without friction, of crystals of ~200 particles. About 3
-# core-seconds in all (`orowan plan campaigns/tiny.yaml`), so it finishes in seconds on 2
+# and 8 shear runs, with and without friction, of crystals of ~200 particles. About 1
+# core-second in all (`orowan plan campaigns/tiny.yaml`), so it finishes in seconds on 2
 # cores; its checkpoint interval is a quarter of a shear run, so an interrupted run resumes
 # from a checkpoint. It shows no physics worth reading: a pass of the dislocation takes
 # 0.12 / shear_rate s here, and 20000 steps are 0.18 s.

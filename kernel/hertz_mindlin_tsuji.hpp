@@ -22,18 +22,18 @@
 //   step 1's projection of h onto the tangent line is (h.t) t, of magnitude |h.t|, so "project
 //   and rescale to |h|" is h <- sign(h.t) |h| t (0 if h.t = 0, LAMMPS' zero projected
 //   magnitude); the history is then along t, and stays so through steps 2 and 4;
-//   F*_t = F*_t t + F*_n n with F*_t = -k_t sqrt(xi) (h.t) - eta w and F*_n = -k_t sqrt(xi) (h.n);
-//   the torque is -(d/2 - xi/2) F_t (n x t = 1).
+//   the trial force is F*_t = f_t t + f_n n with f_t = -k_t sqrt(xi) (h.t) - eta w and
+//   f_n = -k_t sqrt(xi) (h.n); the torque is -(d/2 - xi/2) f_t (n x t = 1).
 // The law works with the components (h.t, h.n) and stores h as a vector again; this is the
 // LAMMPS vector algebra to rounding. After step 1 either h.n = 0 (rotated) or
-// |h.n| k_t sqrt(xi) <= 1e-10 mu_p |F_n| (not rotated), so |F*_t| = |F*_t . t| to rounding
-// wherever the cap matters (the squared normal part is < 1e-20 of the cap's square); the first
-// evaluation, without step 1, takes the full magnitude.
+// |f_n| = |h.n| k_t sqrt(xi) <= 1e-10 mu_p |F_n| (not rotated), so |F*_t| = |f_t| to rounding
+// wherever the cap matters (f_n^2 is below 1e-20 of the cap's square); the first evaluation,
+// without step 1, takes the full magnitude.
 //
 // Written branch-free (selects instead of ifs, `&` instead of `&&`; the caps of contacts that do
 // not slide are computed and discarded) so that the pair loop vectorises it, and in two stages
-// that the pair loop runs as two passes over all pairs, keeping what the first passes on in
-// columns (one array per quantity, indexed by pair):
+// that the pair loop runs as two passes over each block of pairs, the first leaving what the
+// second needs in columns (one array per quantity, indexed by pair, stage_columns.hpp):
 //   1. `contact`:    geometry, normal force and damping, tangential slip speed w;
 //   2. `tangential`: steps 1-5, the pair force and torque.
 // Why stages: each is a chain of at most three dependent square roots or divisions. As one loop
@@ -56,8 +56,8 @@ struct HertzMindlinTsuji {
 
   // Columns passed from stage 1 to stage 2.
   enum Column : std::size_t {
-    touching,          // 1 in contact, 0 not
-    normal_x,          // n, unit normal from j to i
+    touching,  // 1 in contact, 0 not
+    normal_x,  // n, unit normal from j to i
     normal_y,
     overlap,           // xi [m]
     sqrt_overlap,      // sqrt(xi)
@@ -89,8 +89,7 @@ struct HertzMindlinTsuji {
 
   // Stage 2: steps 1-2 (unless UpdateHistory is false: first evaluation of a run), 3, 4, 5.
   template <bool UpdateHistory, class Columns>
-  PairForce tangential(Columns column, std::size_t p, double& history_x,
-                       double& history_y) const {
+  PairForce tangential(Columns column, std::size_t p, double& history_x, double& history_y) const {
     const ContactConstants& c = constants;
     const double nx = column(normal_x, p), ny = column(normal_y, p);
     const double w = column(tangential_speed, p);
@@ -137,8 +136,17 @@ struct HertzMindlinTsuji {
     const bool in_contact = column(touching, p) != 0.0;
     along_t = in_contact ? along_t : 0.0;
     along_n = in_contact ? along_n : 0.0;
-    history_x = nx * along_n - ny * along_t;
-    history_y = ny * along_n + nx * along_t;
+    double new_x = nx * along_n - ny * along_t;
+    double new_y = ny * along_n + nx * along_t;
+    if constexpr (!UpdateHistory) {
+      // Without steps 1-2 the history changes only by the cap's reset (or off contact): keep
+      // the given vector exactly otherwise.
+      const bool changed = (sliding & has_history) | !in_contact;
+      new_x = changed ? new_x : hx;
+      new_y = changed ? new_y : hy;
+    }
+    history_x = new_x;
+    history_y = new_y;
 
     // 5. torque on both spheres, lever arm d/2 - xi/2 (LAMMPS).
     const double xi = column(overlap, p);

@@ -7,19 +7,14 @@ namespace orowan::kernel {
 
 void NeighborList::build(const Particles& particles, const Box& box) {
   const std::size_t count = particles.size();
-  const std::size_t expected_pairs = first.size();
-  first.clear();
-  second.clear();
-  shift_x.clear();
-  virial_weight.clear();
-  first.reserve(expected_pairs);
-  second.reserve(expected_pairs);
-  shift_x.reserve(expected_pairs);
-  virial_weight.reserve(expected_pairs);
   group_begin.assign(count + 1, 0);
   x_at_build = particles.x;
   y_at_build = particles.y;
   if (count == 0) {
+    first.clear();
+    second.clear();
+    shift_x.clear();
+    virial_weight.clear();
     index_runs();
     return;
   }
@@ -65,114 +60,124 @@ void NeighborList::build(const Particles& particles, const Box& box) {
     s.cell_x[m] = x[s.cell_members[m]];
     s.cell_y[m] = y[s.cell_members[m]];
   }
-  if (s.candidates.size() < count) {
-    s.candidates.resize(count);
-    s.candidate_shift.resize(count);
+
+  // Half stencil: each pair of cells once (a cell with itself, and with its neighbours E, NE, N,
+  // NW; with one column, itself and N, at the minimum image per pair), each pair of particles
+  // once. Found pairs go to s.found as cell-order positions (a, b) and the image of b; the test
+  // is branch-free (every candidate is written, the write position advances if it is kept).
+  s.cell_wall.resize(count);
+  for (std::size_t m = 0; m < count; ++m) s.cell_wall[m] = particles.is_wall(s.cell_members[m]);
+  std::vector<FoundPair>& found = s.found;
+  std::size_t found_count = 0;
+  // Pairs of the members [a_begin, a_end) of one cell with [b_begin, b_end) of another (or of
+  // the same, own = true: b after a), whose periodic image is `shift` away: the pair vector is
+  // (x_a - x_b - shift, y_a - y_b).
+  const auto scan = [&](int a_begin, int a_end, int b_begin, int b_end, double shift, bool own) {
+    const std::size_t most = static_cast<std::size_t>(a_end - a_begin) *
+                             static_cast<std::size_t>(std::max(0, b_end - b_begin));
+    if (found.size() < found_count + most) found.resize(2 * (found_count + most));
+    FoundPair* const out = found.data();
+    for (int a = a_begin; a < a_end; ++a) {
+      const double xa = s.cell_x[a], ya = s.cell_y[a];
+      const bool a_is_wall = s.cell_wall[a] != 0;
+      for (int b = own ? a + 1 : b_begin; b < b_end; ++b) {
+        const double image = use_cells_x ? shift : length * std::round((xa - s.cell_x[b]) / length);
+        const double dx = xa - s.cell_x[b] - image;
+        const double dy = ya - s.cell_y[b];
+        const bool keep =
+            (dx * dx + dy * dy < cutoff_squared) & !(a_is_wall & (s.cell_wall[b] != 0));
+        out[found_count] = {a, b, image};
+        found_count += keep ? 1 : 0;
+      }
+    }
+  };
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < columns; ++c) {
+      const int cell = r * columns + c;
+      const int begin = s.cell_start[cell], end = s.cell_start[cell + 1];
+      scan(begin, end, begin, end, 0.0, /*own=*/true);
+      const auto neighbour = [&](int dr, int dc) {
+        const int nr = r + dr, unwrapped = c + dc;
+        if (nr >= rows) return;
+        const int nc = (unwrapped + columns) % columns;
+        // A neighbouring column across the periodic boundary holds its particles at x -+ L.
+        const double shift = unwrapped < 0 ? -length : (unwrapped >= columns ? length : 0.0);
+        const int other = nr * columns + nc;
+        scan(begin, end, s.cell_start[other], s.cell_start[other + 1], shift, /*own=*/false);
+      };
+      if (use_cells_x) {
+        neighbour(0, 1);
+        neighbour(1, -1);
+        neighbour(1, 0);
+        neighbour(1, 1);
+      } else {
+        neighbour(1, 0);
+      }
+    }
+  }
+  // As particle indices, i < j (the image changes sign with the order).
+  for (std::size_t f = 0; f < found_count; ++f) {
+    const std::int32_t ia = s.cell_members[found[f].first], ib = s.cell_members[found[f].second];
+    found[f] = ia < ib ? FoundPair{ia, ib, found[f].shift_x} : FoundPair{ib, ia, -found[f].shift_x};
   }
 
-  const std::int32_t mobile_begin = static_cast<std::int32_t>(particles.mobile_begin);
-  const std::int32_t mobile_end = static_cast<std::int32_t>(particles.mobile_end);
+  // Into list order: counting sort by i, then each group (a few pairs) by j.
+  for (std::size_t f = 0; f < found_count; ++f) ++group_begin[found[f].first + 1];
+  for (std::size_t i = 0; i < count; ++i) group_begin[i + 1] += group_begin[i];
+  first.resize(found_count);
+  second.resize(found_count);
+  shift_x.resize(found_count);
+  virial_weight.resize(found_count);
+  s.fill.assign(group_begin.begin(), group_begin.end() - 1);
+  for (std::size_t f = 0; f < found_count; ++f) {
+    const std::size_t p = static_cast<std::size_t>(s.fill[found[f].first]++);
+    first[p] = found[f].first;
+    second[p] = found[f].second;
+    shift_x[p] = found[f].shift_x;
+  }
   for (std::size_t i = 0; i < count; ++i) {
-    group_begin[i] = static_cast<std::int32_t>(first.size());
-    const std::int32_t self = static_cast<std::int32_t>(i);
-    const int ci = s.cell_of[i] % columns;
-    const int ri = s.cell_of[i] / columns;
-    const bool i_is_wall = particles.is_wall(i);
-    // Accepted neighbours j > i of i, found branch-free (the tests mispredict half the time):
-    // every candidate is written, the write position advances only when it is accepted.
-    std::size_t accepted = 0;
-    const auto scan = [&](int begin, int end, double shift) {
-      const double xi = x[i] - shift, yi = y[i];
-      for (int m = begin; m < end; ++m) {
-        const std::int32_t j = s.cell_members[m];
-        const double dx = xi - s.cell_x[m];
-        const double dy = yi - s.cell_y[m];
-        const bool wall_pair = i_is_wall & ((j < mobile_begin) | (j >= mobile_end));
-        const bool keep = (j > self) & (dx * dx + dy * dy < cutoff_squared) & !wall_pair;
-        s.candidates[accepted] = j;
-        s.candidate_shift[accepted] = shift;
-        accepted += keep ? 1 : 0;
+    for (std::int32_t p = group_begin[i] + 1; p < group_begin[i + 1]; ++p) {
+      const std::int32_t j = second[p];
+      const double shift = shift_x[p];
+      std::int32_t q = p;
+      for (; q > group_begin[i] && second[q - 1] > j; --q) {
+        second[q] = second[q - 1];
+        shift_x[q] = shift_x[q - 1];
       }
-    };
-    for (int r = std::max(0, ri - 1); r <= std::min(rows - 1, ri + 1); ++r) {
-      const std::int32_t* const row_start = s.cell_start.data() + r * columns;
-      if (!use_cells_x) {
-        // One column: every particle of the row, at its minimum image.
-        for (int m = row_start[0]; m < row_start[1]; ++m) {
-          scan(m, m + 1, length * std::round((x[i] - s.cell_x[m]) / length));
-        }
-      } else if (ci >= 1 && ci + 1 < columns) {
-        // Columns ci-1, ci, ci+1 are consecutive cells: one contiguous range, no image.
-        scan(row_start[ci - 1], row_start[ci + 2], 0.0);
-      } else {
-        // A neighbouring column across the periodic boundary holds j at x_j -+ L (x in [0, L)).
-        for (int dc = -1; dc <= 1; ++dc) {
-          const int unwrapped = ci + dc;
-          const int c = (unwrapped + columns) % columns;
-          const double shift = unwrapped < 0 ? -length : (unwrapped >= columns ? length : 0.0);
-          scan(row_start[c], row_start[c + 1], shift);
-        }
-      }
-    }
-    // Insertion sort by j of the few accepted neighbours (cells are visited out of index order).
-    for (std::size_t a = 1; a < accepted; ++a) {
-      const std::int32_t j = s.candidates[a];
-      const double shift = s.candidate_shift[a];
-      std::size_t b = a;
-      for (; b > 0 && s.candidates[b - 1] > j; --b) {
-        s.candidates[b] = s.candidates[b - 1];
-        s.candidate_shift[b] = s.candidate_shift[b - 1];
-      }
-      s.candidates[b] = j;
-      s.candidate_shift[b] = shift;
-    }
-    for (std::size_t a = 0; a < accepted; ++a) {
-      const std::int32_t j = s.candidates[a];
-      first.push_back(self);
-      second.push_back(j);
-      shift_x.push_back(s.candidate_shift[a]);
-      virial_weight.push_back(
-          particles.is_mobile(i) && particles.is_mobile(static_cast<std::size_t>(j)) ? 1.0 : 0.5);
+      second[q] = j;
+      shift_x[q] = shift;
     }
   }
-  group_begin[count] = static_cast<std::int32_t>(first.size());
+  for (std::size_t p = 0; p < found_count; ++p) {
+    virial_weight[p] = particles.is_mobile(static_cast<std::size_t>(first[p])) &&
+                               particles.is_mobile(static_cast<std::size_t>(second[p]))
+                           ? 1.0
+                           : 0.5;
+  }
   index_runs();
 }
 
 void NeighborList::index_runs() {
-  // Pairs are visited in list order (by i, then j). A pair (i, j) extends the run that holds
-  // (i - 1, j - 1) with the same image and weight, if i - 1 had such a pair; else it starts a
-  // run. The open runs of the previous i are few (its 3-ish pairs), so they are searched
-  // linearly.
+  // A pair (i, j) extends the run that holds (i - 1, j - 1) if that pair is listed with the same
+  // image and weight, else it starts a run. Both groups are sorted by j: one merge walk each.
   runs.clear();
-  std::vector<OpenRun>& previous = scratch_.open_previous;
-  std::vector<OpenRun>& current = scratch_.open_current;
-  previous.clear();
-  current.clear();
   std::vector<std::size_t>& run_of_pair = scratch_.run_of_pair;
   run_of_pair.resize(first.size());
-  std::int64_t current_i = -2;
-  for (std::size_t p = 0; p < first.size(); ++p) {
-    const std::int64_t i = first[p], offset = second[p] - first[p];
-    if (i != current_i) {
-      previous.swap(current);
-      if (i != current_i + 1) previous.clear();
-      current.clear();
-      current_i = i;
-    }
-    std::size_t run = runs.size();
-    for (const OpenRun& open : previous) {
-      if (open.offset == offset && open.shift_x == shift_x[p] &&
-          open.virial_weight == virial_weight[p]) {
-        run = open.run;
+  const std::size_t groups = group_begin.empty() ? 0 : group_begin.size() - 1;
+  for (std::size_t i = 0; i < groups; ++i) {
+    std::int64_t q = i > 0 ? group_begin[i - 1] : 0;
+    const std::int64_t q_end = i > 0 ? group_begin[i] : 0;
+    for (std::int64_t p = group_begin[i]; p < group_begin[i + 1]; ++p) {
+      while (q < q_end && second[q] < second[p] - 1) ++q;
+      if (q < q_end && second[q] == second[p] - 1 && shift_x[q] == shift_x[p] &&
+          virial_weight[q] == virial_weight[p]) {
+        run_of_pair[p] = run_of_pair[q];
+      } else {
+        run_of_pair[p] = runs.size();
+        runs.push_back({first[p], second[p], 0, 0, shift_x[p], virial_weight[p]});
       }
+      ++runs[run_of_pair[p]].length;
     }
-    if (run == runs.size()) {
-      runs.push_back({i, second[p], 0, 0, shift_x[p], virial_weight[p]});
-    }
-    ++runs[run].length;
-    current.push_back({offset, shift_x[p], virial_weight[p], run});
-    run_of_pair[p] = run;
   }
   std::int64_t begin = 0;
   for (Run& run : runs) {
@@ -188,7 +193,7 @@ void NeighborList::index_runs() {
   }
 }
 
-std::int64_t NeighborList::find(std::int64_t i, std::int64_t j) const {
+std::int64_t NeighborList::find(std::int32_t i, std::int32_t j) const {
   const auto begin = second.begin() + group_begin[i];
   const auto end = second.begin() + group_begin[i + 1];
   const auto it = std::lower_bound(begin, end, j);

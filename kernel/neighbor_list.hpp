@@ -26,13 +26,11 @@ struct NeighborList {
   double cutoff = 0.0;  // d + skin [m]
   double skin = 0.0;    // [m]
 
-  // i < j. As wide as a double: the vectorised pair loop then handles four pairs per vector
-  // (32-bit indices make GCC take eight, which spills registers in the frictional law).
-  std::vector<std::int64_t> first, second;
-  std::vector<double> shift_x;        // periodic image of j: dx = x_i - x_j - shift_x [m]
-  std::vector<double> virial_weight;  // share of the pair in the mobile particles' stress:
-                                      // 1 mobile-mobile, 1/2 mobile-wall
-  std::vector<std::int32_t> group_begin;  // pairs of i are [group_begin[i], group_begin[i+1])
+  std::vector<std::int32_t> first, second;  // i < j
+  std::vector<double> shift_x;              // periodic image of j: dx = x_i - x_j - shift_x [m]
+  std::vector<double> virial_weight;        // share of the pair in the mobile particles' stress:
+                                            // 1 mobile-mobile, 1/2 mobile-wall
+  std::vector<std::int32_t> group_begin;    // pairs of i are [group_begin[i], group_begin[i+1])
   struct Run {
     std::int64_t first = 0, second = 0;  // i and j of the run's first pair
     std::int64_t length = 0;             // pairs in the run
@@ -40,8 +38,8 @@ struct NeighborList {
     double shift_x = 0.0;                // periodic image of j, as shift_x above [m]
     double virial_weight = 0.0;          // as virial_weight above
   };
-  std::vector<Run> runs;                 // in order of their first pair in the list
-  std::vector<std::int64_t> run_order;   // run_order[q]: list index of the q-th pair in run order
+  std::vector<Run> runs;                // in order of their first pair in the list
+  std::vector<std::int64_t> run_order;  // run_order[q]: list index of the q-th pair in run order
   std::vector<double> x_at_build, y_at_build;  // positions the list was built from
 
   std::size_t size() const { return first.size(); }
@@ -53,20 +51,20 @@ struct NeighborList {
   void index_runs();
 
   // Index of pair (i, j) in the list, or -1.
-  std::int64_t find(std::int64_t i, std::int64_t j) const;
+  std::int64_t find(std::int32_t i, std::int32_t j) const;
 
  private:
   // Work arrays of build(), kept to avoid reallocating them at every rebuild.
-  struct OpenRun {
-    std::int64_t offset;  // j - i
-    double shift_x, virial_weight;
-    std::size_t run;
+  struct FoundPair {
+    std::int32_t first, second;  // during the search: positions in cell order
+    double shift_x;
   };
   struct CellScratch {
-    std::vector<std::int32_t> cell_start, cell_of, cell_members, fill, candidates;
-    std::vector<double> cell_x, cell_y, candidate_shift;
-    std::vector<OpenRun> open_previous, open_current;  // index_runs()
-    std::vector<std::size_t> run_of_pair;
+    std::vector<std::int32_t> cell_start, cell_of, cell_members, fill;
+    std::vector<double> cell_x, cell_y;
+    std::vector<std::uint8_t> cell_wall;
+    std::vector<FoundPair> found;
+    std::vector<std::size_t> run_of_pair;  // index_runs()
   };
   CellScratch scratch_;
 };

@@ -42,7 +42,7 @@ struct PairSums {
 struct PairScratch {
   std::vector<double> fx, fy, torque;
   std::vector<double> dx, dy, overlap;  // recording steps only
-  std::vector<double> columns;           // staged laws: what a stage passes to the next
+  std::vector<double> columns;          // staged laws: what a stage passes to the next
 };
 
 namespace pair_loop_detail {
@@ -56,51 +56,45 @@ T* element(std::vector<T>& v, std::size_t offset) {
   return v.empty() ? nullptr : v.data() + offset;
 }
 
-// Pass 1 for the pairs offset .. offset + count - 1 of `run`.
-template <class Law, bool Record, bool UpdateHistory>
-void evaluate_run_block(const Law& law, const NeighborList::Run& run, std::size_t offset,
-                        std::size_t count, const Particles& particles, TangentialHistory& history,
-                        PairScratch& scratch) {
+// Pass 1 (a one-stage law) or its first stage (a staged law, into the columns from row
+// `row`) for the pairs offset .. offset + count - 1 of `run`.
+template <class Law, bool Record>
+void evaluate_run(const Law law, const NeighborList::Run& run, std::size_t offset,
+                  std::size_t count, std::size_t row, const Particles& particles,
+                  PairScratch& scratch) {
+  // Member i of pair k is particle i0 + k, member j particle i0 + k + step: with one base
+  // pointer per array for both members, the loop needs few registers.
   const std::size_t i0 = static_cast<std::size_t>(run.first) + offset;
-  const std::size_t j0 = static_cast<std::size_t>(run.second) + offset;
   const std::size_t q0 = static_cast<std::size_t>(run.begin) + offset;
+  const std::ptrdiff_t step = run.second - run.first;
   const double shift = run.shift_x;
-  const double* const xi = particles.x.data() + i0;
-  const double* const yi = particles.y.data() + i0;
-  const double* const vxi = particles.vx.data() + i0;
-  const double* const vyi = particles.vy.data() + i0;
-  const double* const omegai = particles.omega.data() + i0;
-  const double* const xj = particles.x.data() + j0;
-  const double* const yj = particles.y.data() + j0;
-  const double* const vxj = particles.vx.data() + j0;
-  const double* const vyj = particles.vy.data() + j0;
-  const double* const omegaj = particles.omega.data() + j0;
+  const double* const x = particles.x.data() + i0;
+  const double* const y = particles.y.data() + i0;
+  const double* const vx = particles.vx.data() + i0;
+  const double* const vy = particles.vy.data() + i0;
+  const double* const omega = particles.omega.data() + i0;
   double* const pair_fx = element(scratch.fx, q0);
   double* const pair_fy = element(scratch.fy, q0);
   double* const pair_torque = element(scratch.torque, q0);
   double* const pair_dx = element(scratch.dx, q0);
   double* const pair_dy = element(scratch.dy, q0);
   double* const pair_overlap = element(scratch.overlap, q0);
-  double* const history_x = element(history.x, q0);
-  double* const history_y = element(history.y, q0);
   const StageColumns<stage_block> columns{scratch.columns.data()};
-
-  // Pass 1 proper for a one-stage law; the first stage of a staged law (with history), whose
-  // results go to the columns.
 #pragma omp simd
   for (std::size_t k = 0; k < count; ++k) {
+    const std::ptrdiff_t i = static_cast<std::ptrdiff_t>(k), j = i + step;
     PairKinematics kinematics;
-    kinematics.dx = xi[k] - xj[k] - shift;
-    kinematics.dy = yi[k] - yj[k];
-    kinematics.dvx = vxi[k] - vxj[k];
-    kinematics.dvy = vyi[k] - vyj[k];
-    kinematics.spin_sum = Law::needs_rotation ? omegai[k] + omegaj[k] : 0.0;
+    kinematics.dx = x[i] - x[j] - shift;
+    kinematics.dy = y[i] - y[j];
+    kinematics.dvx = vx[i] - vx[j];
+    kinematics.dvy = vy[i] - vy[j];
+    kinematics.spin_sum = Law::needs_rotation ? omega[i] + omega[j] : 0.0;
     if constexpr (Record) {
       pair_dx[k] = kinematics.dx;
       pair_dy[k] = kinematics.dy;
     }
     if constexpr (Law::needs_history) {
-      law.contact(kinematics, columns, k);
+      law.contact(kinematics, columns, row + k);
     } else {
       const PairForce force = law.evaluate(kinematics);
       pair_fx[k] = force.fx;
@@ -109,35 +103,59 @@ void evaluate_run_block(const Law& law, const NeighborList::Run& run, std::size_
       if constexpr (Record) pair_overlap[k] = force.overlap;
     }
   }
-  if constexpr (Law::needs_history) {
-    // Stage 2, from the columns.
+}
+
+// The second stage of a staged law for the pairs q0 .. q0 + count - 1 (run order), from the
+// columns.
+template <class Law, bool Record, bool UpdateHistory>
+void evaluate_second_stage(const Law law, std::size_t q0, std::size_t count,
+                           TangentialHistory& history, PairScratch& scratch) {
+  double* const pair_fx = scratch.fx.data() + q0;
+  double* const pair_fy = scratch.fy.data() + q0;
+  double* const pair_torque = scratch.torque.data() + q0;
+  double* const pair_overlap = element(scratch.overlap, q0);
+  double* const history_x = history.x.data() + q0;
+  double* const history_y = history.y.data() + q0;
+  const StageColumns<stage_block> columns{scratch.columns.data()};
 #pragma omp simd
-    for (std::size_t k = 0; k < count; ++k) {
-      const PairForce force =
-          law.template tangential<UpdateHistory>(columns, k, history_x[k], history_y[k]);
-      pair_fx[k] = force.fx;
-      pair_fy[k] = force.fy;
-      pair_torque[k] = force.torque;
-      if constexpr (Record) pair_overlap[k] = force.overlap;
-    }
+  for (std::size_t k = 0; k < count; ++k) {
+    const PairForce force =
+        law.template tangential<UpdateHistory>(columns, k, history_x[k], history_y[k]);
+    pair_fx[k] = force.fx;
+    pair_fy[k] = force.fy;
+    pair_torque[k] = force.torque;
+    if constexpr (Record) pair_overlap[k] = force.overlap;
   }
 }
 
 template <class Law, bool Record, bool UpdateHistory>
-void evaluate_pairs(const Law& law_in, const NeighborList& list, const Particles& particles,
+void evaluate_pairs(const Law& law, const NeighborList& list, const Particles& particles,
                     TangentialHistory& history, PairScratch& scratch) {
-  // A local copy: the stores of the loops cannot alias it, so its constants stay in registers
-  // instead of being reloaded in every iteration.
-  const Law law = law_in;
-  // A one-stage law takes a run at once; a staged law block by block, each stage over the
-  // block before the next, so that the columns between the stages stay in the L1 cache.
-  for (const NeighborList::Run& run : list.runs) {
-    const std::size_t length = static_cast<std::size_t>(run.length);
-    const std::size_t block = Law::needs_history ? stage_block : length;
-    for (std::size_t offset = 0; offset < length; offset += block) {
-      evaluate_run_block<Law, Record, UpdateHistory>(law, run, offset,
-                                                     std::min(block, length - offset), particles,
-                                                     history, scratch);
+  // (The loops below take the law by value: a local copy, which their stores cannot alias, so
+  // its constants stay in registers instead of being reloaded in every iteration.)
+  if constexpr (!Law::needs_history) {
+    for (const NeighborList::Run& run : list.runs) {
+      evaluate_run<Law, Record>(law, run, 0, static_cast<std::size_t>(run.length), 0, particles,
+                                scratch);
+    }
+  } else {
+    // Blocks of stage_block pairs in run order: the first stage run by run over the block, then
+    // the second over the whole block, so that the columns between them stay in the L1 cache.
+    const std::size_t pair_count = list.size();
+    std::size_t r = 0;  // first run that reaches into the block
+    for (std::size_t block = 0; block < pair_count; block += stage_block) {
+      const std::size_t block_end = std::min(block + stage_block, pair_count);
+      for (; r < list.runs.size(); ++r) {
+        const NeighborList::Run& run = list.runs[r];
+        const std::size_t begin = static_cast<std::size_t>(run.begin);
+        const std::size_t end = begin + static_cast<std::size_t>(run.length);
+        const std::size_t from = std::max(begin, block), to = std::min(end, block_end);
+        evaluate_run<Law, Record>(law, run, from - begin, to - from, from - block, particles,
+                                  scratch);
+        if (end > block_end) break;  // the run continues in the next block
+      }
+      evaluate_second_stage<Law, Record, UpdateHistory>(law, block, block_end - block, history,
+                                                        scratch);
     }
   }
 }

@@ -11,9 +11,13 @@ namespace orowan::kernel {
 struct Scene {
   Material material;
   BicrystalShape shape;
-  double restitution = 0.4;     // nominal e typed into LAMMPS' tsuji damping, 0 < e <= 1
-  double time_step = 8.9e-6;    // dt [s]
-  double skin_fraction = 0.3;   // neighbour skin in units of d
+  double restitution = 0.4;   // nominal e typed into LAMMPS' tsuji damping, 0 < e <= 1
+  double time_step = 8.9e-6;  // dt [s]
+  // Neighbour skin in units of d. The list is rebuilt when a particle has moved skin/2, so a
+  // larger skin means fewer rebuilds, and it costs nothing while the cutoff d + skin stays
+  // below the second neighbours of the crystal at sqrt(3)(1 - alpha) d (1.645 d at alpha 0.05,
+  // 1.576 d at 0.09): 0.5 d halves the rebuilds of 0.3 d in shear (docs/performance.md).
+  double skin_fraction = 0.5;
 };
 
 struct ShearSettings {

@@ -1,10 +1,10 @@
 #include "simulation.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <fmt/format.h>
 
 #include "bicrystal.hpp"
 #include "velocity_verlet.hpp"
@@ -27,9 +27,13 @@ Simulation::Simulation(const Scene& scene, Particles particles, const Box& box)
   health_limits_.min_coordination = 0.0;
 }
 
-void Simulation::start_frozen(double friction) { start(WallProtocol::frozen, friction, 0.0); }
+void Simulation::start_frozen(double friction) {
+  start(WallProtocol::frozen, friction, 0.0);
+}
 
-void Simulation::start_relaxation() { start(WallProtocol::relaxation, 0.0, 0.0); }
+void Simulation::start_relaxation() {
+  start(WallProtocol::relaxation, 0.0, 0.0);
+}
 
 void Simulation::start_shear(const ShearSettings& settings) {
   validate(settings);
@@ -62,7 +66,7 @@ void Simulation::start(WallProtocol protocol, double friction, double shear_rate
   history_ = TangentialHistory{};
   history_current_ = true;
   rebuild_neighbor_list();
-  if (frictional_) run_history_.resize_for(list_);
+  if (frictional_) run_history_.resize_for(list_);  // zero: no contact has history yet
   history_current_ = false;
   compute_forces(/*update_history=*/false, /*record=*/true);
   finish_observables();
@@ -80,8 +84,8 @@ void Simulation::advance(long steps, long record_interval, const Recorder& recor
 //   - half kick and drift of the mobile particles (and half kick of the spins with friction)
 //   - the top wall follows its protocol
 //   - rebuild the neighbour list if anything moved more than half the skin
-//   - forces (plus virial and contact count on recording steps), and as each particle's force
-//     is summed its second half kick
+//   - forces (plus virial and contact count on recording steps), then the second half kick
+//     (by the pair loop, see pair_loop.hpp)
 void Simulation::step_once(bool record) {
   const double dt = scene_.time_step;
   const std::size_t end = particles_.mobile_end;
@@ -96,7 +100,7 @@ void Simulation::step_once(bool record) {
   const double half_skin = 0.5 * list_.skin;
   if (max_displacement_squared > half_skin * half_skin) rebuild_neighbor_list();
   if (failure_) return;
-  compute_forces(/*update_history=*/true, record, &kick);  // and the second half kick
+  compute_forces(/*update_history=*/true, record, &kick);
   if (wall_.protocol == WallProtocol::relaxation) {
     wall_.velocity += 0.5 * dt * inverse_mass_ * wall_mean_force_;
     for (std::size_t i = end; i < particles_.size(); ++i) particles_.vx[i] = wall_.velocity;
@@ -158,16 +162,20 @@ void Simulation::rebuild_neighbor_list() {
       return;
     }
   }
-  if (frictional_ && !run_history_.x.empty()) {
+  if (frictional_) {
     // The list the history is aligned with becomes previous_list_; the new list is built in the
     // buffers of the one before (no allocation, no copy). The history is carried over in list
-    // order and returned to run order.
+    // order (pairs new to the list start at zero) and returned to run order.
     std::swap(list_, previous_list_);
     list_.cutoff = previous_list_.cutoff;
     list_.skin = previous_list_.skin;
     list_.build(particles_, box_);
-    history_.from_run_order(previous_list_, run_history_);
-    history_.carry_over(previous_list_, list_);
+    if (run_history_.x.size() == previous_list_.size()) {
+      history_.from_run_order(previous_list_, run_history_);
+      history_.carry_over(previous_list_, list_);
+    } else {
+      history_.resize_for(list_);  // the first list of a phase: no history yet
+    }
     history_.to_run_order(list_, run_history_);
     history_current_ = true;
   } else {
@@ -268,7 +276,7 @@ std::vector<int> Simulation::contact_numbers() const {
   std::vector<int> count(particles_.size(), 0);
   const double d2 = scene_.material.diameter * scene_.material.diameter;
   for (std::size_t p = 0; p < list_.size(); ++p) {
-    const std::int64_t i = list_.first[p], j = list_.second[p];
+    const std::int32_t i = list_.first[p], j = list_.second[p];
     const double dx = particles_.x[i] - particles_.x[j] - list_.shift_x[p];
     const double dy = particles_.y[i] - particles_.y[j];
     if (dx * dx + dy * dy < d2) {
@@ -282,42 +290,43 @@ std::vector<int> Simulation::contact_numbers() const {
 Checkpoint Simulation::checkpoint() const {
   Checkpoint c;
   const Particles& p = particles_;
-  c.reals = {{"x", p.x},
-             {"y", p.y},
-             {"vx", p.vx},
-             {"vy", p.vy},
-             {"omega", p.omega},
-             {"fx", p.fx},
-             {"fy", p.fy},
-             {"torque", p.torque},
-             {"list_shift_x", list_.shift_x},
-             {"list_virial_weight", list_.virial_weight},
-             {"list_x_at_build", list_.x_at_build},
-             {"list_y_at_build", list_.y_at_build},
-             {"history_x", tangential_history().x},
-             {"history_y", tangential_history().y},
-             {"wall_start_x", wall_.start_x},
-             {"wall_image_shift", wall_.image_shift},
-             {"scalars",
-              {wall_.velocity, wall_.displacement, wall_mean_force_, shear_rate_, friction_}}};
+  c.reals = {
+      {"x", p.x},
+      {"y", p.y},
+      {"vx", p.vx},
+      {"vy", p.vy},
+      {"omega", p.omega},
+      {"fx", p.fx},
+      {"fy", p.fy},
+      {"torque", p.torque},
+      {"list_shift_x", list_.shift_x},
+      {"list_virial_weight", list_.virial_weight},
+      {"list_x_at_build", list_.x_at_build},
+      {"list_y_at_build", list_.y_at_build},
+      {"history_x", tangential_history().x},
+      {"history_y", tangential_history().y},
+      {"wall_start_x", wall_.start_x},
+      {"wall_image_shift", wall_.image_shift},
+      {"scalars", {wall_.velocity, wall_.displacement, wall_mean_force_, shear_rate_, friction_}}};
   const auto to64 = [](const std::vector<std::int32_t>& v) {
     return std::vector<std::int64_t>(v.begin(), v.end());
   };
-  c.integers = {{"list_first", list_.first},
-                {"list_second", list_.second},
-                {"list_group_begin", to64(list_.group_begin)},
-                {"state",
-                 {step_, static_cast<std::int64_t>(wall_.protocol), frictional_ ? 1 : 0,
-                  static_cast<std::int64_t>(neighbor_builds_),
-                  static_cast<std::int64_t>(p.mobile_begin),
-                  static_cast<std::int64_t>(p.mobile_end)}}};
+  c.integers = {
+      {"list_first", to64(list_.first)},
+      {"list_second", to64(list_.second)},
+      {"list_group_begin", to64(list_.group_begin)},
+      {"state",
+       {step_, static_cast<std::int64_t>(wall_.protocol), frictional_ ? 1 : 0,
+        static_cast<std::int64_t>(neighbor_builds_), static_cast<std::int64_t>(p.mobile_begin),
+        static_cast<std::int64_t>(p.mobile_end)}}};
   return c;
 }
 
 void Simulation::restore(const Checkpoint& c) {
   const auto real = [&](const char* name) -> const std::vector<double>& {
     const auto it = c.reals.find(name);
-    if (it == c.reals.end()) throw std::invalid_argument(fmt::format("checkpoint lacks '{}'", name));
+    if (it == c.reals.end())
+      throw std::invalid_argument(fmt::format("checkpoint lacks '{}'", name));
     return it->second;
   };
   const auto integer = [&](const char* name) -> const std::vector<std::int64_t>& {
@@ -343,8 +352,8 @@ void Simulation::restore(const Checkpoint& c) {
   list_.virial_weight = real("list_virial_weight");
   list_.x_at_build = real("list_x_at_build");
   list_.y_at_build = real("list_y_at_build");
-  list_.first = integer("list_first");
-  list_.second = integer("list_second");
+  list_.first = to32(integer("list_first"));
+  list_.second = to32(integer("list_second"));
   list_.group_begin = to32(integer("list_group_begin"));
   list_.index_runs();
   history_.x = real("history_x");

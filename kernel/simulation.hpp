@@ -82,10 +82,10 @@ class Simulation {
   Box box_;
   Particles particles_;
   NeighborList list_;
-  NeighborList previous_list_;  // buffers of the list before the last rebuild (friction only)
-  TangentialHistory run_history_;           // the tangential history, in list_'s run order
-  mutable TangentialHistory history_;       // the same in list_'s order, refreshed on demand
-  mutable bool history_current_ = true;     // history_ matches run_history_
+  NeighborList previous_list_;     // buffers of the list before the last rebuild (friction only)
+  TangentialHistory run_history_;  // the tangential history, in list_'s run order
+  mutable TangentialHistory history_;    // the same in list_'s order, refreshed on demand
+  mutable bool history_current_ = true;  // history_ matches run_history_
   PairScratch scratch_;
   PairSums sums_;
   TopWall wall_;

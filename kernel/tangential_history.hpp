@@ -7,12 +7,12 @@
 // reverse view is its negative (antisymmetry is structural: there is one record per pair).
 // Frictionless runs allocate none of it.
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "neighbor_list.hpp"
 
@@ -31,12 +31,14 @@ struct TangentialHistory {
   void carry_over(const NeighborList& old_list, const NeighborList& new_list) {
     std::vector<double> new_x(new_list.size(), 0.0), new_y(new_list.size(), 0.0);
     const std::size_t groups =
-        std::min(old_list.group_begin.size(), new_list.group_begin.size()) - 1;
+        old_list.group_begin.empty() || new_list.group_begin.empty()
+            ? 0
+            : std::min(old_list.group_begin.size(), new_list.group_begin.size()) - 1;
     for (std::size_t i = 0; i < groups; ++i) {
       std::int32_t q = new_list.group_begin[i];
       const std::int32_t q_end = new_list.group_begin[i + 1];
       for (std::int32_t p = old_list.group_begin[i]; p < old_list.group_begin[i + 1]; ++p) {
-        const std::int64_t j = old_list.second[p];
+        const std::int32_t j = old_list.second[p];
         while (q < q_end && new_list.second[q] < j) ++q;
         if (q == q_end) break;
         if (new_list.second[q] == j) {

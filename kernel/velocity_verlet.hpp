@@ -3,8 +3,9 @@
 //   initial_integrate: v += (dt/2) F/m,  x += dt v,  omega += (dt/2) T/I
 //   (forces)
 //   final_integrate:   v += (dt/2) F/m,  omega += (dt/2) T/I
-// The final half kick is applied by the pair loop as it sums each particle's force (pass 2 of
-// pair_loop.hpp: one pass over the particles instead of two), with the HalfKick below.
+// The final half kick is applied by the pair loop right after it has summed the forces (pass 2
+// of pair_loop.hpp), with the HalfKick below; the spins' half kicks ride along with the
+// velocities' (one pass over the particles each).
 
 #include <algorithm>
 #include <cstddef>
@@ -20,8 +21,6 @@ struct HalfKick {
   double velocity_factor = 0.0;  // dt / (2 m) [s/kg]
   double spin_factor = 0.0;      // dt / (2 I) [s/(kg m^2)]
   bool spins = false;            // also kick the spins (frictional law)
-
-
 };
 
 inline HalfKick half_kick_of(const Particles& p, double time_step, double inverse_mass,

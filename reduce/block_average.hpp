@@ -24,20 +24,20 @@
 namespace orowan::reduce {
 
 struct BlockingLevel {
-  std::size_t block_size = 0;    // samples per block, 2^k
-  std::size_t block_count = 0;   // n_k
-  double standard_error = 0.0;   // sqrt(c0_k / (n_k - 1))
-  double error_of_error = 0.0;   // standard_error / sqrt(2 (n_k - 1))
+  std::size_t block_size = 0;   // samples per block, 2^k
+  std::size_t block_count = 0;  // n_k
+  double standard_error = 0.0;  // sqrt(c0_k / (n_k - 1))
+  double error_of_error = 0.0;  // standard_error / sqrt(2 (n_k - 1))
 };
 
 struct BlockAverage {
   double mean = 0.0;
-  double standard_error = 0.0;   // of the mean, from the chosen level
-  double error_of_error = 0.0;   // statistical uncertainty of standard_error
+  double standard_error = 0.0;  // of the mean, from the chosen level
+  double error_of_error = 0.0;  // statistical uncertainty of standard_error
   std::size_t sample_count = 0;
-  std::size_t block_size = 0;    // samples per block at the chosen level
+  std::size_t block_size = 0;  // samples per block at the chosen level
   std::size_t block_count = 0;
-  bool reliable = false;         // plateau criterion met with >= minimum_blocks blocks
+  bool reliable = false;              // plateau criterion met with >= minimum_blocks blocks
   std::vector<BlockingLevel> levels;  // every level with at least 2 blocks, k = 0, 1, ...
 };
 

@@ -1,14 +1,14 @@
 #include "collapse.hpp"
 
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
 #include <stdexcept>
 #include <vector>
-
-#include <Eigen/Dense>
-#include <fmt/format.h>
 
 #include "reduce/linear_least_squares.hpp"
 
@@ -57,9 +57,9 @@ CollapseQuality collapse_quality(std::span<const double> x, std::span<const doub
   std::map<long, std::pair<std::vector<double>, std::vector<double>>> groups;
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (!(x[i] > 0.0) || !(mu_b[i] > 0.0) || !std::isfinite(x[i]) || !std::isfinite(mu_b[i]))
-      throw std::invalid_argument(fmt::format(
-          "collapse_quality: x = {:g}, mu_b = {:g}: both must be positive and finite", x[i],
-          mu_b[i]));
+      throw std::invalid_argument(
+          fmt::format("collapse_quality: x = {:g}, mu_b = {:g}: both must be positive and finite",
+                      x[i], mu_b[i]));
     groups[group[i]].first.push_back(std::log(x[i]));
     groups[group[i]].second.push_back(std::log(mu_b[i]));
   }

@@ -7,7 +7,8 @@
 // curve, a least-squares polynomial of degree min(degree, distinct x - 1) in u = log x, is
 // fitted to y = log mu_b. Pooled over the groups, with r the residuals and p_g the curve's
 // parameter count:
-//   Q = sqrt( sum_g sum_i r_gi^2 / sum_g (n_g - p_g) ) / sqrt( sum_g sum_i (y_gi - <y>_g)^2 / sum_g (n_g - 1) ),
+//   Q = sqrt( sum_g sum_i r_gi^2 / sum_g (n_g - p_g) ) / sqrt( sum_g sum_i (y_gi - <y>_g)^2 / sum_g
+//   (n_g - 1) ),
 // the residual standard deviation over the standard deviation of y inside the groups, i.e.
 // sqrt(1 - adjusted R^2). Q = 0: every run on its group's curve of x (perfect collapse);
 // Q ~ 1: x explains none of the variation; the smaller Q, the better x organises mu_b.
@@ -21,11 +22,11 @@ namespace orowan::reduce {
 
 struct CollapseQuality {
   bool determined = false;
-  std::string reason;             // why not, when not determined
-  std::size_t run_count = 0;      // runs in the groups used
-  std::size_t group_count = 0;    // groups used
-  std::size_t skipped_runs = 0;   // runs of the groups skipped
-  double quality = 0.0;           // Q above
+  std::string reason;                        // why not, when not determined
+  std::size_t run_count = 0;                 // runs in the groups used
+  std::size_t group_count = 0;               // groups used
+  std::size_t skipped_runs = 0;              // runs of the groups skipped
+  double quality = 0.0;                      // Q above
   double residual_standard_deviation = 0.0;  // of log mu_b about the master curves
 };
 

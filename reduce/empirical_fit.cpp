@@ -1,14 +1,14 @@
 #include "empirical_fit.hpp"
 
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <vector>
-
-#include <Eigen/Dense>
-#include <fmt/format.h>
 #include <unsupported/Eigen/NonLinearOptimization>
+#include <vector>
 
 #include "reduce/linear_least_squares.hpp"
 
@@ -47,8 +47,7 @@ struct LogResiduals {
 
   int operator()(const Eigen::VectorXd& parameters, Eigen::VectorXd& residuals) const {
     const Eigen::VectorXd model = regressors * parameters;
-    for (Eigen::Index i = 0; i < model.size(); ++i)
-      residuals(i) = safe_log(model(i)) - log_mu_b(i);
+    for (Eigen::Index i = 0; i < model.size(); ++i) residuals(i) = safe_log(model(i)) - log_mu_b(i);
     return 0;
   }
   int df(const Eigen::VectorXd& parameters, Eigen::MatrixXd& jacobian) const {
@@ -62,15 +61,24 @@ struct LogResiduals {
 std::string status_text(Eigen::LevenbergMarquardtSpace::Status status) {
   using namespace Eigen::LevenbergMarquardtSpace;
   switch (status) {
-    case RelativeReductionTooSmall: return "converged (relative reduction of the sum of squares)";
-    case RelativeErrorTooSmall: return "converged (relative change of the parameters)";
-    case RelativeErrorAndReductionTooSmall: return "converged (sum of squares and parameters)";
-    case CosinusTooSmall: return "converged (residuals orthogonal to the Jacobian)";
-    case TooManyFunctionEvaluation: return "stopped: too many function evaluations";
-    case FtolTooSmall: return "stopped: ftol too small";
-    case XtolTooSmall: return "stopped: xtol too small";
-    case GtolTooSmall: return "stopped: gtol too small";
-    default: return "stopped: improper input";
+    case RelativeReductionTooSmall:
+      return "converged (relative reduction of the sum of squares)";
+    case RelativeErrorTooSmall:
+      return "converged (relative change of the parameters)";
+    case RelativeErrorAndReductionTooSmall:
+      return "converged (sum of squares and parameters)";
+    case CosinusTooSmall:
+      return "converged (residuals orthogonal to the Jacobian)";
+    case TooManyFunctionEvaluation:
+      return "stopped: too many function evaluations";
+    case FtolTooSmall:
+      return "stopped: ftol too small";
+    case XtolTooSmall:
+      return "stopped: xtol too small";
+    case GtolTooSmall:
+      return "stopped: gtol too small";
+    default:
+      return "stopped: improper input";
   }
 }
 
@@ -111,8 +119,10 @@ EmpiricalFit fit_empirical(std::span<const FrictionSample> samples) {
   LogResiduals residuals{Eigen::MatrixXd(n, p), Eigen::VectorXd(n)};
   Eigen::VectorXd mu_b(n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    const std::array<double, 4> phi = EmpiricalModel::regressors(samples[static_cast<std::size_t>(i)]);
-    for (Eigen::Index j = 0; j < p; ++j) residuals.regressors(i, j) = phi[terms[static_cast<std::size_t>(j)]];
+    const std::array<double, 4> phi =
+        EmpiricalModel::regressors(samples[static_cast<std::size_t>(i)]);
+    for (Eigen::Index j = 0; j < p; ++j)
+      residuals.regressors(i, j) = phi[terms[static_cast<std::size_t>(j)]];
     mu_b(i) = samples[static_cast<std::size_t>(i)].mu_b;
     residuals.log_mu_b(i) = std::log(mu_b(i));
   }

@@ -24,8 +24,8 @@ namespace orowan::reduce {
 
 struct FrictionSample {
   double mu_b = 0.0;
-  double friction = 0.0;        // mu_p
-  double kappa = 0.0;           // Tsuji kappa(e)
+  double friction = 0.0;  // mu_p
+  double kappa = 0.0;     // Tsuji kappa(e)
   double alpha = 0.0;
   double velocity_ratio = 0.0;  // v_d / v_s
 };
@@ -47,12 +47,12 @@ struct EmpiricalModel {
 
 struct EmpiricalFit {
   bool converged = false;
-  std::string status;                  // Levenberg-Marquardt's stopping reason, or the error
+  std::string status;  // Levenberg-Marquardt's stopping reason, or the error
   EmpiricalModel model;
-  std::array<double, 4> errors{};      // NaN for a term not determined
+  std::array<double, 4> errors{};  // NaN for a term not determined
   std::array<bool, 4> determined{};
   std::size_t run_count = 0;
-  double log_residual_rms = 0.0;       // sqrt(sum r_i^2 / n), r_i = log(model_i / mu_b_i)
+  double log_residual_rms = 0.0;             // sqrt(sum r_i^2 / n), r_i = log(model_i / mu_b_i)
   double residual_standard_deviation = 0.0;  // s = sqrt(sum r_i^2 / (n - p))
   long iterations = 0;
 };

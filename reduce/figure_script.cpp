@@ -1,6 +1,8 @@
 #include "figure_script.hpp"
 
+#include <fmt/format.h>
 #include <spawn.h>
+#include <spdlog/spdlog.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -8,9 +10,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
-
-#include <fmt/format.h>
-#include <spdlog/spdlog.h>
 
 extern char** environ;
 
@@ -28,8 +27,7 @@ std::string environment(const char* name) {
 std::string find_script() {
   if (const std::string configured = environment("OROWAN_FIGURE_SCRIPT"); !configured.empty()) {
     if (!fs::is_regular_file(configured))
-      throw std::runtime_error(
-          fmt::format("OROWAN_FIGURE_SCRIPT = {}: no such file", configured));
+      throw std::runtime_error(fmt::format("OROWAN_FIGURE_SCRIPT = {}: no such file", configured));
     return configured;
   }
   std::error_code error;

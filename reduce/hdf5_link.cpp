@@ -1,8 +1,7 @@
 #include "hdf5_link.hpp"
 
-#include <hdf5.h>
-
 #include <fmt/format.h>
+#include <hdf5.h>
 
 #include "engine/hdf5/error.hpp"
 

@@ -22,10 +22,9 @@ Eigen::MatrixXd parameter_covariance(const Eigen::MatrixXd& jacobian, double res
   const Eigen::Index p = jacobian.cols();
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(jacobian);
   require_full_rank(qr, p);
-  const Eigen::MatrixXd r_inverse = qr.matrixR()
-                                        .topLeftCorner(p, p)
-                                        .triangularView<Eigen::Upper>()
-                                        .solve(Eigen::MatrixXd::Identity(p, p));
+  const Eigen::MatrixXd r_inverse =
+      qr.matrixR().topLeftCorner(p, p).triangularView<Eigen::Upper>().solve(
+          Eigen::MatrixXd::Identity(p, p));
   const Eigen::MatrixXd permutation = qr.colsPermutation();
   return residual_variance *
          (permutation * r_inverse * r_inverse.transpose() * permutation.transpose());
@@ -50,9 +49,9 @@ LinearFit linear_least_squares(const Eigen::MatrixXd& design, const Eigen::Vecto
   fit.chi_squared = residuals.cwiseProduct(residuals).dot(weights);
   fit.residual_rms = std::sqrt(residuals.squaredNorm() / static_cast<double>(n));
   fit.degrees_of_freedom = n - p;
-  const double residual_variance = fit.degrees_of_freedom > 0
-                                       ? fit.chi_squared / static_cast<double>(fit.degrees_of_freedom)
-                                       : std::numeric_limits<double>::quiet_NaN();
+  const double residual_variance =
+      fit.degrees_of_freedom > 0 ? fit.chi_squared / static_cast<double>(fit.degrees_of_freedom)
+                                 : std::numeric_limits<double>::quiet_NaN();
   fit.covariance = parameter_covariance(weighted_design, residual_variance);
   fit.errors = fit.covariance.diagonal().cwiseSqrt();
   return fit;

@@ -1,11 +1,11 @@
 #include "plateau_fit.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
-
-#include <fmt/format.h>
 
 #include "reduce/linear_least_squares.hpp"
 

@@ -25,15 +25,15 @@ inline constexpr double study_plateau_mu_0 = 8.4e-4;
 inline constexpr double study_plateau_slope = 2.8;
 
 struct PlateauSelection {
-  std::optional<int> cells_x, rows;      // restrict to one size (N_x, N_y)
-  std::optional<double> restitution;     // restrict to one nominal e
+  std::optional<int> cells_x, rows;   // restrict to one size (N_x, N_y)
+  std::optional<double> restitution;  // restrict to one nominal e
 };
 
 struct PlateauFit {
-  bool determined = false;   // false: too few runs or mu_p values; `reason` says which
+  bool determined = false;  // false: too few runs or mu_p values; `reason` says which
   std::string reason;
-  std::string subset;        // human-readable description of the runs used
-  double shear_rate = 0.0;   // the rate of the runs used [1/s]
+  std::string subset;       // human-readable description of the runs used
+  double shear_rate = 0.0;  // the rate of the runs used [1/s]
   std::size_t run_count = 0;
   bool weighted = false;
   double mu_0 = 0.0, mu_0_error = 0.0;

@@ -17,8 +17,7 @@
 namespace orowan::reduce {
 
 // I = shear_rate d / sqrt(sigma_yy / rho); shear_rate [1/s], d [m], sigma_yy [Pa], rho [kg/m^3].
-inline double inertial_number(double shear_rate, double diameter, double sigma_yy,
-                              double density) {
+inline double inertial_number(double shear_rate, double diameter, double sigma_yy, double density) {
   return shear_rate * diameter / std::sqrt(sigma_yy / density);
 }
 

@@ -55,8 +55,8 @@ const std::vector<ReducedColumn>& reduced_columns() {
       {"in_empirical_fit", "", "1 if the run is in the empirical fit", &R::in_empirical_fit},
       {"empirical_mu_b", "", "the fitted empirical mu_b at the run's parameters",
        &R::empirical_mu_b},
-      {"empirical_rate_term", "",
-       "its rate part c_0 kappa alpha^{1/2} v_d/v_s + c_1 (v_d/v_s)^3", &R::empirical_rate_term},
+      {"empirical_rate_term", "", "its rate part c_0 kappa alpha^{1/2} v_d/v_s + c_1 (v_d/v_s)^3",
+       &R::empirical_rate_term},
   };
   return columns;
 }

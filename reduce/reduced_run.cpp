@@ -66,7 +66,8 @@ ReducedRun reduce_run(const ShearRun& run, const ShearSeries& series,
     reliable = reliable && ratio.reliable;
     reduced.inertial_number =
         inertial_number(run.shear_rate, material.diameter, sigma_yy.mean, material.density);
-    reduced.inertial_number_error = reduced.inertial_number * sigma_yy.error / (2.0 * sigma_yy.mean);
+    reduced.inertial_number_error =
+        reduced.inertial_number * sigma_yy.error / (2.0 * sigma_yy.mean);
   } else {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     reduced.mu_b = reduced.mu_b_error = nan;

@@ -50,7 +50,7 @@ struct ReducedRun {
   double velocity_ratio = 0.0;     // v_d / v_s
   double kappa = 0.0;              // Tsuji kappa(e)
   bool single_dislocation = false;
-  bool errors_reliable = false;    // every block-averaged error above is reliable
+  bool errors_reliable = false;  // every block-averaged error above is reliable
 
   // Set by the fits (reduction.hpp), not by reduce_run:
   bool in_plateau_fit = false;

@@ -1,13 +1,13 @@
 #include "reduction.hpp"
 
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
 #include <cmath>
 #include <map>
 #include <set>
 #include <stdexcept>
 #include <tuple>
-
-#include <fmt/format.h>
-#include <spdlog/spdlog.h>
 
 namespace orowan::reduce {
 
@@ -81,8 +81,8 @@ Reduction fit_reduced_runs(std::vector<ReducedRun> runs, const ReductionOptions&
 Reduction reduce_store(const std::string& path, const ReductionOptions& options) {
   const StoreReader store(path);
   const StoreRunCounts& counts = store.counts();
-  spdlog::info("{}: {} shear runs done, {} pending, {} running, {} failed", path,
-               counts.shear_done, counts.shear_pending, counts.shear_running, counts.shear_failed);
+  spdlog::info("{}: {} shear runs done, {} pending, {} running, {} failed", path, counts.shear_done,
+               counts.shear_pending, counts.shear_running, counts.shear_failed);
   std::vector<ReducedRun> runs;
   runs.reserve(store.done_shear_runs().size());
   for (const ShearRun& run : store.done_shear_runs()) {

@@ -25,9 +25,9 @@ struct Reduction {
   ReductionOptions options;
   StoreRunCounts counts;
   std::vector<ReducedRun> runs;
-  PlateauFit plateau;                      // over options.plateau
+  PlateauFit plateau;  // over options.plateau
   std::vector<PlateauFit> plateau_by_size_and_restitution;
-  EmpiricalFit empirical;                  // over the single-dislocation runs with mu_b > 0
+  EmpiricalFit empirical;  // over the single-dislocation runs with mu_b > 0
   // Over every run with mu_b > 0, grouped by (mu_p, e): alpha and size vary inside a group.
   CollapseQuality collapse_velocity_ratio;  // x = v_d / v_s
   CollapseQuality collapse_inertial;        // x = I

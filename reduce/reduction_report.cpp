@@ -1,8 +1,8 @@
 #include "reduction_report.hpp"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 namespace orowan::reduce {
 
@@ -15,12 +15,13 @@ std::string with_error(double value, double error) {
 
 void append_table(std::string& text, const Reduction& reduction, std::size_t max_rows) {
   const auto& runs = reduction.runs;
-  text += fmt::format("\nReduced table ({} runs; steady window: final {:g}% of each series; "
-                      "'*' = error unreliable, series too short for block averaging)\n",
-                      runs.size(), 100.0 * reduction.options.settings.window_fraction);
+  text += fmt::format(
+      "\nReduced table ({} runs; steady window: final {:g}% of each series; "
+      "'*' = error unreliable, series too short for block averaging)\n",
+      runs.size(), 100.0 * reduction.options.settings.window_fraction);
   text += fmt::format("{:>9} {:>5} {:>7} {:>6} {:>5} {:>9} {:>21} {:>4} {:>9} {:>9} {:>11} {:>4}\n",
-                      "size", "alpha", "rate", "mu_p", "e", "v_d/v_s", "mu_b", "blk", "I",
-                      "N(6-Z)", "N(6-Z)a^1.5", "1-d");
+                      "size", "alpha", "rate", "mu_p", "e", "v_d/v_s", "mu_b", "blk", "I", "N(6-Z)",
+                      "N(6-Z)a^1.5", "1-d");
   std::size_t shown = 0;
   for (const ReducedRun& run : runs) {
     if (shown++ == max_rows) {
@@ -58,9 +59,8 @@ void append_empirical(std::string& text, const EmpiricalFit& fit) {
   if (!fit.converged) return;
   text += fmt::format("  {:>5} {:>24} {:>10}\n", "", "fit", "study");
   for (std::size_t k = 0; k < EmpiricalModel::names.size(); ++k) {
-    const std::string value = fit.determined[k]
-                                  ? with_error(fit.model.parameters[k], fit.errors[k])
-                                  : std::string("not determined (fixed 0)");
+    const std::string value = fit.determined[k] ? with_error(fit.model.parameters[k], fit.errors[k])
+                                                : std::string("not determined (fixed 0)");
     text += fmt::format("  {:>5} {:>24} {:>10.3g}\n", EmpiricalModel::names[k], value,
                         EmpiricalModel::study[k]);
   }
@@ -73,10 +73,11 @@ void append_collapse(std::string& text, const std::string& name, const CollapseQ
     text += fmt::format("  {:>8}: not determined: {}\n", name, collapse.reason);
     return;
   }
-  text += fmt::format("  {:>8}: Q = {:.3f}  (residual sd of log mu_b {:.3f}; {} runs in {} "
-                      "groups, {} runs in groups too small)\n",
-                      name, collapse.quality, collapse.residual_standard_deviation,
-                      collapse.run_count, collapse.group_count, collapse.skipped_runs);
+  text += fmt::format(
+      "  {:>8}: Q = {:.3f}  (residual sd of log mu_b {:.3f}; {} runs in {} "
+      "groups, {} runs in groups too small)\n",
+      name, collapse.quality, collapse.residual_standard_deviation, collapse.run_count,
+      collapse.group_count, collapse.skipped_runs);
 }
 
 }  // namespace
@@ -84,9 +85,10 @@ void append_collapse(std::string& text, const std::string& name, const CollapseQ
 std::string format_report(const Reduction& reduction, std::size_t max_table_rows) {
   std::string text;
   append_table(text, reduction, max_table_rows);
-  text += fmt::format("\nPlateau fit mu_b = mu_0 + c mu_p (study, (400,40), e = 0.4: mu_0 = "
-                      "{:g}, c = {:g}):\n",
-                      study_plateau_mu_0, study_plateau_slope);
+  text += fmt::format(
+      "\nPlateau fit mu_b = mu_0 + c mu_p (study, (400,40), e = 0.4: mu_0 = "
+      "{:g}, c = {:g}):\n",
+      study_plateau_mu_0, study_plateau_slope);
   append_plateau(text, reduction.plateau, "  ");
   if (reduction.plateau_by_size_and_restitution.size() > 1) {
     text += "  by size and e:\n";

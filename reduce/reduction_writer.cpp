@@ -1,11 +1,11 @@
 // write_reduction and write_csv of reduction.hpp.
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "engine/hdf5/dataset.hpp"
 #include "engine/hdf5/file.hpp"
@@ -36,8 +36,8 @@ void write_column(const hdf5::Group& group, const ReducedColumn& column,
       [&](auto member) {
         using Member = std::remove_cvref_t<decltype(runs.front().*member)>;
         if constexpr (std::is_same_v<Member, std::string>) {
-          const hdf5::Dataset dataset = hdf5::create_string_column(
-              group, name, runs.size(), engine::store_layout::id_width);
+          const hdf5::Dataset dataset =
+              hdf5::create_string_column(group, name, runs.size(), engine::store_layout::id_width);
           if (!runs.empty()) dataset.write_strings(0, values_of(runs, member));
         } else if constexpr (std::is_same_v<Member, bool>) {
           std::vector<std::int8_t> flags;
@@ -58,7 +58,8 @@ void write_fit_attributes(const hdf5::Group& group, const Reduction& reduction) 
   const ReductionOptions& options = reduction.options;
   hdf5::write_attribute(group, "window_fraction", options.settings.window_fraction);
   hdf5::write_attribute(group, "regime_threshold", options.settings.regime_threshold);
-  hdf5::write_attribute(group, "collapse_degree", static_cast<std::int64_t>(options.collapse_degree));
+  hdf5::write_attribute(group, "collapse_degree",
+                        static_cast<std::int64_t>(options.collapse_degree));
 
   const PlateauFit& plateau = reduction.plateau;
   hdf5::write_attribute(group, "plateau_determined", flag(plateau.determined));
@@ -84,15 +85,18 @@ void write_fit_attributes(const hdf5::Group& group, const Reduction& reduction) 
     const std::string name = EmpiricalModel::names[k];
     hdf5::write_attribute(group, "empirical_" + name, empirical.model.parameters[k]);
     hdf5::write_attribute(group, "empirical_" + name + "_error", empirical.errors[k]);
-    hdf5::write_attribute(group, "empirical_" + name + "_determined", flag(empirical.determined[k]));
+    hdf5::write_attribute(group, "empirical_" + name + "_determined",
+                          flag(empirical.determined[k]));
     hdf5::write_attribute(group, "study_" + name, EmpiricalModel::study[k]);
   }
   hdf5::write_attribute(group, "empirical_log_residual_rms", empirical.log_residual_rms);
 
   const auto write_collapse = [&](const std::string& prefix, const CollapseQuality& collapse) {
     hdf5::write_attribute(group, prefix + "_determined", flag(collapse.determined));
-    hdf5::write_attribute(group, prefix + "_quality", collapse.determined ? collapse.quality : std::nan(""));
-    hdf5::write_attribute(group, prefix + "_run_count", static_cast<std::int64_t>(collapse.run_count));
+    hdf5::write_attribute(group, prefix + "_quality",
+                          collapse.determined ? collapse.quality : std::nan(""));
+    hdf5::write_attribute(group, prefix + "_run_count",
+                          static_cast<std::int64_t>(collapse.run_count));
     hdf5::write_attribute(group, prefix + "_group_count",
                           static_cast<std::int64_t>(collapse.group_count));
     hdf5::write_attribute(group, prefix + "_residual_standard_deviation",

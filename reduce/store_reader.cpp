@@ -1,10 +1,10 @@
 #include "store_reader.hpp"
 
-#include <cstdint>
-#include <stdexcept>
-
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+
+#include <cstdint>
+#include <stdexcept>
 
 #include "engine/campaign/campaign.hpp"
 #include "engine/hdf5/dataset.hpp"
@@ -82,13 +82,21 @@ StoreReader::StoreReader(const std::string& path)
     const std::size_t shear_row = row - counts_.relaxations;
     lengths_.push_back(static_cast<std::size_t>(std::max<std::int64_t>(series_length[row], 0)));
     switch (static_cast<layout::RunStatus>(status[row])) {
-      case layout::RunStatus::pending: ++counts_.shear_pending; continue;
-      case layout::RunStatus::running: ++counts_.shear_running; continue;
-      case layout::RunStatus::failed: ++counts_.shear_failed; continue;
-      case layout::RunStatus::done: ++counts_.shear_done; break;
+      case layout::RunStatus::pending:
+        ++counts_.shear_pending;
+        continue;
+      case layout::RunStatus::running:
+        ++counts_.shear_running;
+        continue;
+      case layout::RunStatus::failed:
+        ++counts_.shear_failed;
+        continue;
+      case layout::RunStatus::done:
+        ++counts_.shear_done;
+        break;
       default:
-        throw std::runtime_error(
-            fmt::format("{}: run table row {} has status {}: expected 0..3", path, row, status[row]));
+        throw std::runtime_error(fmt::format("{}: run table row {} has status {}: expected 0..3",
+                                             path, row, status[row]));
     }
     if (lengths_.back() < 2) {
       spdlog::warn("{}: run {} is done but recorded {} value(s): left out", path, ids[row],

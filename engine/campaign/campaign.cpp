@@ -215,8 +215,8 @@ void check_scenes(const YamlFields& fields, const YAML::Node& node, const Campai
         scene.shape = {size[0], size[1], alpha};
         scene.restitution = restitution;
         scene.time_step = campaign.time_step;
-        if (const auto expected = kernel_expectation(
-                [&] { kernel::validate(scene, allow_unstable_time_step); })) {
+        if (const auto expected =
+                kernel_expectation([&] { kernel::validate(scene, allow_unstable_time_step); })) {
           fields.fail(node, "grid",
                       fmt::format("the scene N_x = {}, N_y = {}, alpha = {}, e = {}: {}", size[0],
                                   size[1], alpha, restitution, *expected));

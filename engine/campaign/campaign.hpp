@@ -13,7 +13,8 @@ namespace orowan::engine {
 
 // Invalid campaign input. what() names the file, the line and column (from yaml-cpp), the key
 // and what is expected, e.g.
-//   "campaigns/x.yaml:12:3: grid.alpha[2] = 0.7: must be in (0, 0.5)".
+//   "campaigns/x.yaml:12:24: grid.alpha[2]: 0.7: must be in (0, 0.5) (overlap in units of d)"
+// (format and checks: docs/campaigns.md).
 struct CampaignError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };

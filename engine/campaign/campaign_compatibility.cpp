@@ -1,18 +1,26 @@
 #include "engine/campaign/campaign_compatibility.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <optional>
 #include <set>
 
-#include <fmt/format.h>
-
 namespace orowan::engine {
 namespace {
 
-std::string show(double value) { return fmt::format("{}", value); }
-std::string show(long value) { return fmt::format("{}", value); }
-std::string show(const std::string& value) { return fmt::format("'{}'", value); }
-std::string show(const std::array<int, 2>& size) { return fmt::format("[{}, {}]", size[0], size[1]); }
+std::string show(double value) {
+  return fmt::format("{}", value);
+}
+std::string show(long value) {
+  return fmt::format("{}", value);
+}
+std::string show(const std::string& value) {
+  return fmt::format("'{}'", value);
+}
+std::string show(const std::array<int, 2>& size) {
+  return fmt::format("[{}, {}]", size[0], size[1]);
+}
 
 // Collects the first difference of the fixed parameters (a different campaign).
 class FixedParameters {
@@ -20,8 +28,8 @@ class FixedParameters {
   template <typename T>
   void compare(const char* key, const T& stored, const T& requested) {
     if (difference_ || stored == requested) return;
-    difference_ = fmt::format("{}: the store holds {}, the file says {}", key, show(stored),
-                              show(requested));
+    difference_ =
+        fmt::format("{}: the store holds {}, the file says {}", key, show(stored), show(requested));
   }
   const std::optional<std::string>& difference() const { return difference_; }
 
@@ -42,7 +50,8 @@ ListChange compare_list(const std::vector<T>& stored, const std::vector<T>& requ
   };
   ListChange change;
   for (const T& value : stored) {
-    if (!holds(requested, value)) change.missing += (change.missing.empty() ? "" : ", ") + show(value);
+    if (!holds(requested, value))
+      change.missing += (change.missing.empty() ? "" : ", ") + show(value);
   }
   for (const T& value : requested) {
     if (!holds(stored, value)) change.added += (change.added.empty() ? "" : ", ") + show(value);
@@ -111,10 +120,11 @@ CampaignComparison compare_campaigns(const Campaign& stored, const Campaign& req
 }
 
 CampaignComparison compare_with_stored(const std::string& stored_yaml,
-                                       const std::string& stored_source,
-                                       const Campaign& requested) {
+                                       const std::string& stored_source, const Campaign& requested,
+                                       bool allow_unstable_time_step) {
   try {
-    return compare_campaigns(parse_campaign(stored_yaml, stored_source), requested);
+    return compare_campaigns(parse_campaign(stored_yaml, stored_source, allow_unstable_time_step),
+                             requested);
   } catch (const CampaignError& error) {
     return {CampaignRelation::foreign,
             fmt::format("the store's campaign no longer reads as a campaign: {}", error.what())};

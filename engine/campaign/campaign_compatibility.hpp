@@ -31,9 +31,11 @@ CampaignComparison compare_campaigns(const Campaign& stored, const Campaign& req
 
 // `stored_yaml` is the store's /campaign/yaml, `stored_source` names it in messages (e.g.
 // "paper.h5:/campaign/yaml"). A stored text that no longer parses makes the store foreign.
+// `allow_unstable_time_step` parses the stored text with the same licence as the request
+// (`orowan run --allow-unstable-time-step`), so such a store can be resumed.
 CampaignComparison compare_with_stored(const std::string& stored_yaml,
-                                       const std::string& stored_source,
-                                       const Campaign& requested);
+                                       const std::string& stored_source, const Campaign& requested,
+                                       bool allow_unstable_time_step = false);
 
 // Indices (in `requested`) of the runs whose ids `stored` does not hold: what an extension adds.
 std::vector<std::size_t> runs_not_in(const RunPlan& stored, const RunPlan& requested);

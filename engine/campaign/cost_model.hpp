@@ -8,7 +8,7 @@
 // tangential history, torques or spins) and one for the Hertz-Mindlin law with friction.
 //
 // Recalibrating: the kernel gets faster, and clusters differ. `orowan plan --calibrate` times
-// the kernel on this machine (the (100,40) crystal, alpha 0.05, e 0.4, as bench/ does) and
+// the kernel on this machine (the (100,40) crystal, alpha 0.05, e 0.4, shear rate 1) and
 // prints both speeds; put them into `calibrated_kernel_speed` below (with the date, machine
 // and kernel commit), or pass them to `orowan plan --speed-frictionless/--speed-frictional`
 // for another machine. Nothing else holds the numbers.
@@ -29,9 +29,10 @@ struct KernelSpeed {
 // Measured 2026-12-14 with `orowan plan --calibrate` on the 2-core development machine
 // (x86-64-v3 Release build, kernel with the vectorised frictional loop; CPU time, so the load
 // of other processes counts only through shared caches): 8.1-8.3e7 and 3.2-3.4e7
-// particle-steps/s over three repeats. The shear runs of campaigns/demo.yaml took 0.8-1.2x
-// their estimate with these values (faster at low shear rates, slower at high ones: neighbour
-// lists are rebuilt more often when the walls move fast).
+// particle-steps/s over three repeats. The 90 runs of campaigns/demo.yaml, run one by one
+// with the kernel, took 792 core-seconds against an estimate of 769; single runs took
+// 0.8-1.7x their estimate, the slow end at high shear rates (10-20 /s): fast walls make the
+// neighbour list rebuild often, which this model leaves out.
 inline constexpr KernelSpeed calibrated_kernel_speed{.frictionless = 8.0e7, .frictional = 3.2e7};
 
 // All particles the kernel integrates or evaluates: mobile ones and both wall rows.

@@ -16,7 +16,8 @@ JobShape suggest_job_shape(const RunPlan& plan, int cores, double walltime, doub
   shape.stop_margin = stop_margin;
   shape.schedule = estimate_schedule(plan, cores);
   const double computing_per_job = walltime - stop_margin;
-  shape.jobs = std::max(1, static_cast<int>(std::ceil(shape.schedule.makespan / computing_per_job)));
+  shape.jobs =
+      std::max(1, static_cast<int>(std::ceil(shape.schedule.makespan / computing_per_job)));
   shape.requeues = shape.jobs - 1;
   shape.compute_core_hours = shape.schedule.busy_core_seconds / 3600.0;
   // Every job but the last runs to its warning and then checkpoints and exits within the

@@ -13,13 +13,13 @@
 namespace orowan::engine {
 
 struct JobShape {
-  int cores = 0;                  // C cores per job (one worker each)
-  int ranks = 0;                  // C + 1 MPI ranks
-  double walltime = 0.0;          // time limit of one job [s]
-  double stop_margin = 0.0;       // time kept for checkpoint-and-exit at the warning [s]
-  ScheduleEstimate schedule;      // on C workers
-  int jobs = 0;                   // batch jobs in all (first submission + requeues)
-  int requeues = 0;               // jobs - 1
+  int cores = 0;                      // C cores per job (one worker each)
+  int ranks = 0;                      // C + 1 MPI ranks
+  double walltime = 0.0;              // time limit of one job [s]
+  double stop_margin = 0.0;           // time kept for checkpoint-and-exit at the warning [s]
+  ScheduleEstimate schedule;          // on C workers
+  int jobs = 0;                       // batch jobs in all (first submission + requeues)
+  int requeues = 0;                   // jobs - 1
   double compute_core_hours = 0.0;    // cost model: sum over runs
   double allocated_core_hours = 0.0;  // C cores x the jobs' elapsed time, idle tail included
 };

@@ -22,7 +22,8 @@ struct PlannedRun {
   kernel::Scene scene;          // material, shape, e, dt
   kernel::ShearSettings shear;  // shear runs only
   long steps = 0;               // relaxation_steps or shear_steps
-  long record_interval = 0;
+  long record_interval = 0;     // also for relaxations: the kernel's blow-up detector checks
+                                // at recording steps (relaxation records are not stored)
   long checkpoint_interval = 0;
   std::size_t relaxation_index = 0;  // shear runs: index (in the plan) of their relaxation
   double estimated_cost = 0.0;       // cost model: expected core-seconds

@@ -14,10 +14,10 @@ namespace orowan::engine {
 
 struct ScheduleEstimate {
   int workers = 0;
-  double makespan = 0.0;          // wall seconds until the last run ends
-  double busy_core_seconds = 0.0; // sum of the runs' estimated costs
-  double critical_path = 0.0;     // longest relaxation + shear chain [s]: no core count beats it
-  std::size_t longest_run = 0;    // plan index of the most expensive run
+  double makespan = 0.0;           // wall seconds until the last run ends
+  double busy_core_seconds = 0.0;  // sum of the runs' estimated costs
+  double critical_path = 0.0;      // longest relaxation + shear chain [s]: no core count beats it
+  std::size_t longest_run = 0;     // plan index of the most expensive run
   // Busy share of the workers' time, busy_core_seconds / (workers * makespan).
   double efficiency() const {
     return makespan > 0.0 ? busy_core_seconds / (workers * makespan) : 1.0;

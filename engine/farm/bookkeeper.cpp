@@ -82,7 +82,17 @@ std::optional<std::size_t> Bookkeeper::start_next() {
   return run;
 }
 
+void Bookkeeper::count_steps(std::size_t run, long steps_done) {
+  const PlannedRun& planned = plan_.runs.at(run);
+  const long new_steps = steps_done - records_[run].steps_done;
+  if (new_steps <= 0) return;
+  progress_.add_particle_steps(
+      static_cast<double>(particle_count(planned.scene.shape, planned.scene.material)) *
+      static_cast<double>(new_steps));
+}
+
 void Bookkeeper::checkpointed(std::size_t run, long steps_done) {
+  count_steps(run, steps_done);
   records_.at(run).steps_done = steps_done;
   write(run);
 }
@@ -90,7 +100,7 @@ void Bookkeeper::checkpointed(std::size_t run, long steps_done) {
 void Bookkeeper::finish(const RunReport& report) {
   const std::size_t run = report.run;
   const PlannedRun& planned = plan_.runs.at(run);
-  progress_.add_particle_steps(report.particle_steps);
+  count_steps(run, report.record.steps_done);
   if (report.outcome == RunOutcome::interrupted) {
     scheduler_.release(run);
     records_[run].status = RunStatus::pending;

@@ -34,6 +34,8 @@ class Bookkeeper {
 
  private:
   void write(std::size_t run);
+  // Adds the particle-steps `run` computed since its last known step to the throughput.
+  void count_steps(std::size_t run, long steps_done);
   double remaining_particle_steps() const;
 
   const Store& store_;

@@ -77,10 +77,8 @@ enum class StorePlan : int { create = 0, resume = 1, extend = 2 };
 // time-step licence as the request, so a store made with --allow-unstable-time-step resumes.
 CampaignComparison compare_with_store(const Store& store, const Campaign& campaign,
                                       bool allow_unstable_time_step) {
-  const std::string source = store.path() + ":/campaign/yaml";
-  if (!allow_unstable_time_step)
-    return compare_with_stored(store.campaign_yaml(), source, campaign);
-  return compare_campaigns(parse_campaign(store.campaign_yaml(), source, true), campaign);
+  return compare_with_stored(store.campaign_yaml(), store.path() + ":/campaign/yaml", campaign,
+                             allow_unstable_time_step);
 }
 
 StorePlan decide(const std::string& store_path, const Campaign& campaign,
@@ -156,6 +154,12 @@ CampaignRunResult run_campaign(const CampaignRunOptions& options, MPI_Comm world
     spdlog::info("campaign '{}': {} runs ({} relaxations, {} shear runs) into {} on {} rank(s)",
                  campaign.name, plan.runs.size(), plan.relaxation_count, plan.shear_count(),
                  store_path, communicator.size());
+    if (communicator.size() > 1) {
+      spdlog::info(
+          "rank 0 schedules and mostly sleeps; {} worker rank(s) compute (mpirun -np "
+          "C+1 keeps C cores busy)",
+          communicator.size() - 1);
+    }
   }
 
   std::optional<LockFile> lock;

@@ -24,7 +24,6 @@ struct WireReport {
   std::int64_t restarts = 0;
   double wall_seconds = 0.0;
   double particle_steps_per_second = 0.0;
-  double particle_steps = 0.0;
   char failure_reason[store_layout::failure_reason_width] = {};
   char stop_reason[store_layout::stop_reason_width] = {};
   char host[store_layout::host_width] = {};
@@ -102,7 +101,6 @@ void send_report(MPI_Comm communicator, const RunReport& report) {
   wire.restarts = report.provenance.restarts;
   wire.wall_seconds = report.provenance.wall_seconds;
   wire.particle_steps_per_second = report.provenance.particle_steps_per_second;
-  wire.particle_steps = report.particle_steps;
   copy_text(wire.failure_reason, report.record.failure_reason);
   copy_text(wire.stop_reason, report.record.stop_reason);
   copy_text(wire.host, report.provenance.host);
@@ -116,7 +114,6 @@ RunReport receive_report(MPI_Comm communicator, int worker) {
   RunReport report;
   report.run = static_cast<std::size_t>(wire.run);
   report.outcome = static_cast<RunOutcome>(wire.outcome);
-  report.particle_steps = wire.particle_steps;
   report.record = RunRecord{.status = static_cast<RunStatus>(wire.status),
                             .steps_done = wire.steps_done,
                             .failure_step = wire.failure_step,

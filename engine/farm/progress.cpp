@@ -32,8 +32,9 @@ double Progress::throughput() const {
 void Progress::log(const RunCounts& counts, double remaining_particle_steps) {
   last_line_ = Clock::now();
   const double rate = throughput();
-  const std::string eta =
-      rate > 0.0 ? duration_text(remaining_particle_steps / rate) : std::string("unknown");
+  const std::string eta = remaining_particle_steps <= 0.0 ? std::string("0 s")
+                          : rate > 0.0 ? duration_text(remaining_particle_steps / rate)
+                                       : std::string("unknown");
   spdlog::info(
       "runs: {} done, {} running, {} pending, {} failed; {:.3g} particle-steps/s; "
       "ETA {}",

@@ -17,7 +17,6 @@ RunReport perform_run(const Store& store, const RunPlan& plan, std::size_t run,
   RunReport report;
   report.run = run;
   report.outcome = executed.outcome;
-  report.particle_steps = particles * static_cast<double>(executed.steps_this_job);
   report.record.steps_done = executed.steps_done;
   if (executed.outcome == RunOutcome::interrupted) {
     report.record.status = RunStatus::pending;

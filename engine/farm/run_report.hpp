@@ -19,7 +19,6 @@ struct RunReport {
   RunOutcome outcome = RunOutcome::completed;
   RunRecord record;             // the run's new state columns
   ProvenanceRecord provenance;  // completed and failed runs
-  double particle_steps = 0.0;  // computed in this job (throughput)
 };
 
 }  // namespace orowan::engine

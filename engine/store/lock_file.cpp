@@ -15,8 +15,33 @@
 namespace orowan::engine {
 namespace {
 
+// Field 3 (state) and field 22 (start time after boot, clock ticks) of /proc/<pid>/stat, or
+// nothing if there is no such process. The command name (field 2) may hold spaces: fields are
+// counted after its closing parenthesis.
+struct ProcessStatus {
+  char state = '?';
+  long long started = -1;
+};
+
+std::optional<ProcessStatus> process_status(long pid) {
+  std::ifstream file(fmt::format("/proc/{}/stat", pid));
+  std::string text;
+  if (!file || !std::getline(file, text)) return std::nullopt;
+  const std::size_t name_end = text.rfind(')');
+  if (name_end == std::string::npos) return std::nullopt;
+  std::istringstream fields(text.substr(name_end + 1));
+  ProcessStatus status;
+  fields >> status.state;
+  std::string skipped;
+  for (int field = 4; field < 22; ++field) fields >> skipped;
+  fields >> status.started;
+  return status;
+}
+
 std::string lock_text() {
-  return fmt::format("host {}\npid {}\n", host_name(), ::getpid());
+  const std::optional<ProcessStatus> self = process_status(::getpid());
+  return fmt::format("host {}\npid {}\nstarted {}\n", host_name(), ::getpid(),
+                     self ? self->started : -1);
 }
 
 bool ours(const LockHolder& holder) {
@@ -56,6 +81,8 @@ std::optional<LockHolder> read_lock_holder(const std::string& path) {
       file >> holder.host;
     else if (key == "pid")
       file >> holder.pid;
+    else if (key == "started")
+      file >> holder.started;
   }
   struct stat status {};
   if (::stat(path.c_str(), &status) == 0) {
@@ -70,7 +97,13 @@ std::optional<LockHolder> read_lock_holder(const std::string& path) {
 bool lock_holder_alive(const LockHolder& holder, std::chrono::seconds stale_after) {
   if (holder.host == host_name()) {
     if (holder.pid <= 0) return false;
-    return ::kill(static_cast<pid_t>(holder.pid), 0) == 0 || errno == EPERM;
+    if (::kill(static_cast<pid_t>(holder.pid), 0) != 0 && errno != EPERM) return false;
+    // The pid exists; where /proc tells more, a zombie (killed, not yet reaped by its new
+    // parent) or a younger process with a recycled pid does not hold the lock.
+    const std::optional<ProcessStatus> status = process_status(holder.pid);
+    if (!status) return true;
+    if (status->state == 'Z' || status->state == 'X') return false;
+    return holder.started < 0 || status->started == holder.started;
   }
   return std::chrono::system_clock::now() - holder.heartbeat < stale_after;
 }

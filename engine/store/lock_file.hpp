@@ -1,13 +1,14 @@
 #pragma once
 // The store's lock: a small text file beside the store, `<store>.lock`, holding
-//   host <name>\npid <pid>\n
+//   host <name>\npid <pid>\nstarted <start time of that process, clock ticks since boot>\n
 // Parallel HDF5 takes no file lock of its own, so this is what stops a second `orowan run` from
 // writing a store that a campaign is writing.
 //
 // A lock is stale, and is taken over with a warning, when its holder is dead: on the same host
-// its pid no longer exists; on another host (a requeued Slurm job lands on another node) its
-// heartbeat, the file's modification time, which the holder refreshes every few seconds, is
-// older than `stale_after`. Taking a lock is create-exclusive (O_CREAT | O_EXCL), so two
+// its pid no longer runs (no such process, a zombie left by kill -9, or a later process that
+// reuses the pid: its start time differs); on another host (a requeued Slurm job lands on another
+// node) its heartbeat, the file's modification time, which the holder refreshes every few seconds,
+// is older than `stale_after`. Taking a lock is create-exclusive (O_CREAT | O_EXCL), so two
 // launches racing for a free lock cannot both win.
 
 #include <chrono>
@@ -25,6 +26,7 @@ struct StoreBusy : std::runtime_error {
 struct LockHolder {
   std::string host;
   long pid = 0;
+  long long started = -1;  // start time of the process (Linux /proc), -1 if unknown
   std::chrono::system_clock::time_point heartbeat;
 };
 

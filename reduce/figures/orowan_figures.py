@@ -527,8 +527,9 @@ def configuration(store, reference):
                   * length / (2 * np.pi))
     else:
         centre = length / 2
-    for ax, window in zip(axes, (length, min(length, 12 * height / 2 + 10 * diameter))):
-        shift = (x - centre + window / 2) % length if window < length else x
+    # Top: the whole cell, core in the middle (x is periodic); bottom: a window of 3 H around it.
+    for ax, window in zip(axes, (length, min(length, 3 * height))):
+        shift = (x - centre + window / 2) % length
         visible = (shift >= -diameter) & (shift <= window + diameter)
         shown = visible & mobile
         collection = EllipseCollection(
@@ -611,6 +612,9 @@ def main():
     written = []
     for name, make in make_all(store).items():
         figure = make()
+        empty = sum(any(t.get_text().startswith("no data:") for t in ax.texts) for ax in figure.axes)
+        if empty:
+            print(f"{name}: {empty} panel(s) without data")
         for extension in formats:
             path = os.path.join(arguments.out, f"{name}.{extension}")
             figure.savefig(path)

@@ -77,6 +77,7 @@ TEST(AccuracyBudget, SumsTheRunsBelowTheStabilityBoundAtTheCalibratedSpeeds) {
   for (std::size_t i = 0; i < budget.runs.size(); ++i) {
     const PlannedShearRun& run = budget.runs[i];
     const bool is_extra = i + extra.size() >= budget.runs.size();
+    EXPECT_EQ(run.extra_path, is_extra);
     EXPECT_LE(run.multiplier, bound);
     EXPECT_EQ(run.strain, run.multiplier == plan.default_multiplier && !is_extra
                               ? plan.run_length_strain

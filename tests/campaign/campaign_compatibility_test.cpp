@@ -1,11 +1,12 @@
 // Classification of a campaign file against the campaign a store already holds.
 
+#include "engine/campaign/campaign_compatibility.hpp"
+
 #include <gtest/gtest.h>
 
 #include <set>
 
 #include "campaign_text.hpp"
-#include "engine/campaign/campaign_compatibility.hpp"
 
 namespace orowan::engine {
 namespace {
@@ -42,8 +43,7 @@ TEST(CampaignCompatibility, NewGridValuesExtendTheCampaign) {
   const CampaignComparison comparison = against_store(join(lines));
   EXPECT_EQ(comparison.relation, CampaignRelation::extension);
   EXPECT_NE(comparison.reason.find("grid.alpha + 0.09"), std::string::npos) << comparison.reason;
-  EXPECT_NE(comparison.reason.find("grid.shear_rate + 30"), std::string::npos)
-      << comparison.reason;
+  EXPECT_NE(comparison.reason.find("grid.shear_rate + 30"), std::string::npos) << comparison.reason;
 
   // The old runs keep their ids; the new plan adds exactly the runs at the new values.
   const RunPlan stored = plan_runs(parse(stored_text));
@@ -106,6 +106,16 @@ TEST(CampaignCompatibility, UnreadableStoredCampaignIsForeign) {
   EXPECT_EQ(comparison.relation, CampaignRelation::foreign);
   EXPECT_NE(comparison.reason.find("test.h5:/campaign/yaml"), std::string::npos)
       << comparison.reason;
+}
+
+// A store made with --allow-unstable-time-step resumes only under the same licence.
+TEST(CampaignCompatibility, UnstableTimeStepNeedsTheSameLicence) {
+  const std::string unstable = with_line(8, "time_step: 3.0e-5");
+  const Campaign requested = parse_campaign(unstable, "test.yaml", true);
+  EXPECT_EQ(compare_with_stored(unstable, "s.h5:/campaign/yaml", requested).relation,
+            CampaignRelation::foreign);
+  EXPECT_EQ(compare_with_stored(unstable, "s.h5:/campaign/yaml", requested, true).relation,
+            CampaignRelation::same);
 }
 
 }  // namespace

@@ -48,6 +48,8 @@ inline std::string with_line(int line, const std::string& replacement) {
   return join(lines);
 }
 
-inline Campaign parse(const std::string& text) { return parse_campaign(text, test_file); }
+inline Campaign parse(const std::string& text) {
+  return parse_campaign(text, test_file);
+}
 
 }  // namespace orowan::engine::testing

@@ -3,9 +3,8 @@
 // Line and column are computed here from the test's own text (campaign_text.hpp), not taken
 // from the parser's output.
 
-#include <gtest/gtest.h>
-
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include "campaign_text.hpp"
 #include "kernel/stability.hpp"
@@ -156,8 +155,7 @@ TEST(CampaignValidation, YamlSyntaxError) {
 TEST(CampaignValidation, EmptyDocument) {
   const std::string message = error_of("# nothing\n");
   EXPECT_EQ(message.rfind("test.yaml", 0), 0u) << message;
-  EXPECT_NE(message.find("expected a map with the keys name, store"), std::string::npos)
-      << message;
+  EXPECT_NE(message.find("expected a map with the keys name, store"), std::string::npos) << message;
 }
 
 TEST(CampaignValidation, UnreadableFileNamesThePath) {

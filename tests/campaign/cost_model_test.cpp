@@ -1,11 +1,12 @@
 // The cost model, the schedule estimate and the cluster job shape.
 
+#include "engine/campaign/cost_model.hpp"
+
 #include <gtest/gtest.h>
 
 #include <numeric>
 
 #include "campaign_text.hpp"
-#include "engine/campaign/cost_model.hpp"
 #include "engine/campaign/job_shape.hpp"
 #include "engine/campaign/schedule_estimate.hpp"
 
@@ -67,8 +68,9 @@ TEST(CostModel, PlanCarriesTheEstimates) {
 }
 
 double total_cost(const RunPlan& plan) {
-  return std::accumulate(plan.runs.begin(), plan.runs.end(), 0.0,
-                         [](double sum, const PlannedRun& run) { return sum + run.estimated_cost; });
+  return std::accumulate(
+      plan.runs.begin(), plan.runs.end(), 0.0,
+      [](double sum, const PlannedRun& run) { return sum + run.estimated_cost; });
 }
 
 // List scheduling never idles a worker while a run may start, so (Graham 1969, with
@@ -98,8 +100,9 @@ TEST(ScheduleEstimate, CriticalPathIsTheLongestRelaxationAndShearChain) {
   const RunPlan plan = plan_runs(parse(join(valid_lines())));
   double longest_chain = 0.0;
   for (std::size_t i = plan.relaxation_count; i < plan.runs.size(); ++i) {
-    longest_chain = std::max(longest_chain, plan.runs[i].estimated_cost +
-                                                plan.runs[plan.runs[i].relaxation_index].estimated_cost);
+    longest_chain =
+        std::max(longest_chain, plan.runs[i].estimated_cost +
+                                    plan.runs[plan.runs[i].relaxation_index].estimated_cost);
   }
   EXPECT_DOUBLE_EQ(estimate_schedule(plan, 4).critical_path, longest_chain);
 }

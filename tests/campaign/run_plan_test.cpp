@@ -1,6 +1,8 @@
 // The plan of a campaign: the full product of the grid, one relaxation per (size, alpha, e)
 // shared by its shear runs, relaxations first, stable run ids.
 
+#include "engine/campaign/run_plan.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,7 +12,6 @@
 
 #include "campaign_text.hpp"
 #include "engine/campaign/run_identity.hpp"
-#include "engine/campaign/run_plan.hpp"
 
 namespace orowan::engine {
 namespace {
@@ -37,8 +38,8 @@ TEST(RunPlan, PaperCampaignIsTheIssuesGrid) {
   const std::vector<std::array<int, 2>> sizes = {{100, 40}, {200, 40}, {400, 40}, {100, 80}};
   EXPECT_EQ(paper.grid.sizes, sizes);
   EXPECT_EQ(paper.grid.alpha, (std::vector<double>{0.03, 0.05, 0.07, 0.09}));
-  EXPECT_EQ(paper.grid.shear_rate, (std::vector<double>{0.003, 0.005, 0.01, 0.02, 0.03, 0.05,
-                                                        0.1, 0.2, 0.3, 0.5, 1, 2, 3}));
+  EXPECT_EQ(paper.grid.shear_rate, (std::vector<double>{0.003, 0.005, 0.01, 0.02, 0.03, 0.05, 0.1,
+                                                        0.2, 0.3, 0.5, 1, 2, 3}));
   EXPECT_EQ(paper.grid.friction, (std::vector<double>{0, 1e-4, 1e-3, 1e-2, 0.1, 0.3}));
   EXPECT_EQ(paper.grid.restitution, (std::vector<double>{0.2, 0.4, 0.6, 0.8}));
   EXPECT_EQ(paper.time_step, 8.9e-6);
@@ -55,8 +56,7 @@ TEST(RunPlan, PaperCampaignIsTheIssuesGrid) {
 TEST(RunPlan, RelaxationsComeFirst) {
   const RunPlan plan = plan_runs(load_campaign(campaign_path("paper.yaml")));
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
-    EXPECT_EQ(plan.runs[i].kind,
-              i < plan.relaxation_count ? RunKind::relaxation : RunKind::shear)
+    EXPECT_EQ(plan.runs[i].kind, i < plan.relaxation_count ? RunKind::relaxation : RunKind::shear)
         << i;
   }
 }
@@ -213,9 +213,9 @@ TEST(RunIdentity, SharedRunsKeepTheirIdsAcrossCampaigns) {
   for (const PlannedRun& run : other.runs) {
     if (run.kind != RunKind::shear || run.shear.friction != 0.1) continue;
     ++shared;
-    EXPECT_EQ(run.id, (by_parameters[{run.scene.shape.cells_x, run.scene.shape.rows,
-                                      run.scene.shape.alpha, run.scene.restitution,
-                                      run.shear.shear_rate, run.shear.friction}]));
+    EXPECT_EQ(run.id,
+              (by_parameters[{run.scene.shape.cells_x, run.scene.shape.rows, run.scene.shape.alpha,
+                              run.scene.restitution, run.shear.shear_rate, run.shear.friction}]));
   }
   EXPECT_EQ(shared, 2u * 2u * 1u * 2u);  // sizes x alpha x e x shear rates at mu_p = 0.1
 }

@@ -61,8 +61,8 @@ TEST(ShippedCampaigns, DemoShearRunsSeeSeveralDislocationPasses) {
     const PlannedRun& run = plan.runs[i];
     const kernel::BicrystalGeometry geometry =
         kernel::bicrystal_geometry(run.scene.shape, run.scene.material);
-    const double passes = run.steps * run.scene.time_step /
-                          dislocation_pass_time(geometry, run.shear.shear_rate);
+    const double passes =
+        run.steps * run.scene.time_step / dislocation_pass_time(geometry, run.shear.shear_rate);
     EXPECT_GE(passes, 5.0) << run.id;
   }
 }

@@ -7,7 +7,7 @@
 # Usage: campaign_kill_resume_test.sh OROWAN MPIEXEC "MPIEXEC_FLAGS"
 OROWAN=$1 MPIEXEC=$2 MPIEXEC_FLAGS=$3
 source "$(dirname "$0")/campaign_test_lib.sh"
-campaign="$CAMPAIGNS/engine_small.yaml"
+campaign="$CAMPAIGNS/engine_long.yaml"
 
 run_ranks 2 "$campaign" --store reference.h5 >reference.log 2>&1 || { cat reference.log; fail "reference"; }
 
@@ -24,14 +24,14 @@ crash() {  # ranks, runs that must be done before the kill
   grep -E "^runs" status.log
 }
 
-crash 4 3   # both relaxations and a shear run done, others in flight
-crash 3 7   # resumed by 3 ranks, killed again
+crash 4 1   # the relaxation done, shear runs in flight
+crash 3 1   # resumed by 3 ranks, killed again while resumed runs compute
 # The last part serially (no mpirun): rank counts may change between resumes.
 run_ranks 1 "$campaign" --store crashed.h5 >resume.log 2>&1 || { cat resume.log; fail "resume"; }
 grep -q "taking over the stale lock" resume.log || { cat resume.log; fail "stale lock not taken over"; }
 grep -q "resuming the campaign" resume.log || fail "not resumed"
 
-store_check crashed.h5 counts done=10 failed=0 pending=0 running=0
+store_check crashed.h5 counts done=5 failed=0 pending=0 running=0
 store_check crashed.h5 complete-series
 restarts=$("$PYTHON" -c "import h5py; print(int(h5py.File('crashed.h5', 'r')['provenance/runs/restarts'][()].sum()))")
 echo "runs resumed from a checkpoint: $restarts"

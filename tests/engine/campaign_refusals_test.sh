@@ -5,8 +5,9 @@
 #     and reason, its shear runs fail with it, and every other run finishes (exit 0);
 #   - a different campaign pointed at an existing store: exit 2, naming what differs;
 #   - a second `orowan run` on a store in use: exit 4, naming the holder's pid;
-#   - new grid values: the store is extended and only the new runs run; its /results equal
-#     those of the extended campaign run from scratch.
+#   - new grid values: the store is extended and only the new runs run (and the relaxations
+#     whose relaxed-state files were deleted); its /results equal those of the extended
+#     campaign run from scratch.
 # Usage: campaign_refusals_test.sh OROWAN MPIEXEC "MPIEXEC_FLAGS"
 OROWAN=$1 MPIEXEC=$2 MPIEXEC_FLAGS=$3
 source "$(dirname "$0")/campaign_test_lib.sh"
@@ -37,11 +38,14 @@ expect_exit 2 foreign.log run_ranks 2 "$CAMPAIGNS/engine_foreign.yaml" --store b
 grep -q "holds another campaign.*density" foreign.log || { cat foreign.log; fail "no foreign message"; }
 store_check busy.h5 counts done=10 failed=0  # untouched
 
-# Extension: 4 new shear runs (a new shear rate) added to the complete store.
+# Extension: 4 new shear runs (a new shear rate) added to the complete store, whose relaxed
+# state files have been deleted: both relaxations run again (same results), then the 4 new runs.
+rm -r busy.h5.checkpoints/relaxed
 expect_exit 0 extend.log run_ranks 3 "$CAMPAIGNS/engine_small_extended.yaml" --store busy.h5
 grep -q "extending the campaign" extend.log || { cat extend.log; fail "not extended"; }
+grep -q "relaxed state .* is missing: running it again" extend.log || fail "relaxed states"
 ran=$(grep -c "): done in" extend.log)
-[[ $ran == 4 ]] || { cat extend.log; fail "the extension ran $ran runs, expected the 4 new ones"; }
+[[ $ran == 6 ]] || { cat extend.log; fail "the extension ran $ran runs, expected 2 + 4 new ones"; }
 [[ -f busy.h5.previous ]] || fail "the store before the extension is not kept"
 store_check busy.h5 counts done=14 failed=0
 run_ranks 2 "$CAMPAIGNS/engine_small_extended.yaml" --store scratch.h5 >scratch.log 2>&1 ||

@@ -9,7 +9,7 @@
 # Usage: campaign_signal_resume_test.sh OROWAN MPIEXEC "MPIEXEC_FLAGS"
 OROWAN=$1 MPIEXEC=$2 MPIEXEC_FLAGS=$3
 source "$(dirname "$0")/campaign_test_lib.sh"
-campaign="$CAMPAIGNS/engine_small.yaml"
+campaign="$CAMPAIGNS/engine_long.yaml"
 
 run_ranks 2 "$campaign" --store reference.h5 >reference.log 2>&1 || { cat reference.log; fail "reference"; }
 
@@ -34,17 +34,18 @@ interrupt() {  # ranks, signal, target (job | ranks), runs done before the signa
   done_after=$(count_runs signalled.h5 done)
   [[ $done_after -ge $done_before ]] || fail "runs stored before the signal were lost"
   [[ $(count_runs signalled.h5 running) == 0 ]] || fail "runs left 'running' after a clean stop"
-  compgen -G "signalled.h5.checkpoints/*.h5" >/dev/null || [[ $done_after == 10 ]] ||
+  compgen -G "signalled.h5.checkpoints/*.h5" >/dev/null || [[ $done_after == 5 ]] ||
     fail "no checkpoint of the interrupted runs"
   echo "SIG$signal to $target of $ranks rank(s): exit 3, $done_after runs done, checkpoints kept"
 }
 
-interrupt 3 USR1 job 2
-interrupt 3 TERM ranks 3
-interrupt 1 TERM job 4
-interrupt 1 INT job 5
+# Each job is interrupted once it has written a new checkpoint of a run in flight.
+interrupt 3 USR1 job 1
+interrupt 3 TERM ranks 1
+interrupt 1 TERM job 1
+interrupt 1 INT job 1
 run_ranks 2 "$campaign" --store signalled.h5 >resume.log 2>&1 || { cat resume.log; fail "resume"; }
-store_check signalled.h5 counts done=10 failed=0 pending=0 running=0
+store_check signalled.h5 counts done=5 failed=0 pending=0 running=0
 store_check signalled.h5 complete-series
 compare_results reference.h5 signalled.h5
 echo "PASS"

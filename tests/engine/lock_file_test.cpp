@@ -1,14 +1,14 @@
 // The store's lock file (engine/store/lock_file.hpp): held locks refuse, stale ones are taken
 // over, release removes only our own lock.
 
+#include "engine/store/lock_file.hpp"
+
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-
-#include "engine/store/lock_file.hpp"
 
 namespace orowan::engine {
 namespace {
@@ -59,6 +59,30 @@ TEST_F(LockFileTest, DeadPidOnThisHostIsTakenOver) {
   write_lock(host_name(), child);
   LockFile lock = LockFile::acquire(path_);
   EXPECT_EQ(read_lock_holder(path_)->pid, static_cast<long>(::getpid()));
+}
+
+TEST_F(LockFileTest, ZombieOrRecycledPidIsTakenOver) {
+  // A killed process whose parent has not reaped it yet still has its pid (kill(pid, 0)
+  // succeeds) but holds nothing.
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  for (int i = 0; i < 100 && std::filesystem::exists("/proc/" + std::to_string(child)); ++i) {
+    std::ifstream stat("/proc/" + std::to_string(child) + "/stat");
+    std::string pid, name, state;
+    stat >> pid >> name >> state;
+    if (state == "Z") break;
+    ::usleep(10000);
+  }
+  write_lock(host_name(), child);
+  EXPECT_FALSE(lock_holder_alive(*read_lock_holder(path_))) << "a zombie is dead";
+  ::waitpid(child, nullptr, 0);
+
+  // Our parent's pid, but with another start time: a later process that reuses the pid.
+  std::ofstream(path_) << "host " << host_name() << "\npid " << ::getppid() << "\nstarted 1\n";
+  EXPECT_FALSE(lock_holder_alive(*read_lock_holder(path_)));
+  LockFile lock = LockFile::acquire(path_);
+  EXPECT_EQ(read_lock_holder(path_)->pid, static_cast<long>(::getpid()));
+  EXPECT_GT(read_lock_holder(path_)->started, 1) << "the lock records our start time";
 }
 
 TEST_F(LockFileTest, OtherHostLivesByHeartbeat) {

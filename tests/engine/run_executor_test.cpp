@@ -2,6 +2,8 @@
 // straight through (engine/farm/run_executor.hpp): the checkpoint stores every array of the
 // kernel's state exactly, and a shear run restores its relaxation's stored state.
 
+#include "engine/farm/run_executor.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -10,7 +12,6 @@
 #include "engine/campaign/campaign.hpp"
 #include "engine/campaign/run_plan.hpp"
 #include "engine/checkpoint/checkpoint_file.hpp"
-#include "engine/farm/run_executor.hpp"
 #include "kernel/simulation.hpp"
 #include "tiny_campaign_text.hpp"
 
@@ -35,7 +36,9 @@ class RunExecutorTest : public ::testing::Test {
 // Stops after `stop_after` steps of this job (never if 0).
 RunHooks stop_after(long steps) {
   auto count = std::make_shared<long>(0);
-  return RunHooks{.stop_requested = [count, steps] { return steps > 0 && ++*count >= steps; }};
+  RunHooks hooks;
+  hooks.stop_requested = [count, steps] { return steps > 0 && ++*count >= steps; };
+  return hooks;
 }
 
 void expect_same_state(const ParticleState& a, const ParticleState& b) {

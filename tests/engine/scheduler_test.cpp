@@ -1,8 +1,8 @@
 // The master's scheduling rules (engine/farm/scheduler.hpp) on a hand-made plan.
 
-#include <gtest/gtest.h>
-
 #include "engine/farm/scheduler.hpp"
+
+#include <gtest/gtest.h>
 
 namespace orowan::engine {
 namespace {

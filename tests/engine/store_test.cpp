@@ -2,18 +2,19 @@
 // derived quantities in the run table, row writes that read back exactly, and the copy that
 // extends a store by run id.
 
+#include "engine/store/store.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include "engine/campaign/campaign.hpp"
 #include "engine/campaign/run_plan.hpp"
 #include "engine/hdf5/dataset.hpp"
-#include "engine/store/store.hpp"
 #include "engine/store/store_extension.hpp"
 #include "tiny_campaign_text.hpp"
 
@@ -115,9 +116,12 @@ TEST_F(StoreTest, RowsWrittenByRunReadBackAndSurviveExtension) {
     store.runs().write_record(0, done);
     store.relaxed().write(0, some_state(51, 0.25));
     store.runs().write_record(
-        3, RunRecord{.status = RunStatus::failed, .steps_done = 450, .failure_step = 450,
+        3, RunRecord{.status = RunStatus::failed,
+                     .steps_done = 450,
+                     .failure_step = 450,
                      .failure_reason = "overlap 0.31 d exceeds the physical bound 0.25 d",
-                     .stop_reason = "failed", .series_length = 9});
+                     .stop_reason = "failed",
+                     .series_length = 9});
     store.series().write(1, some_series(9, 0.5));
     store.final_states().write(1, some_state(51, 0.75));
     ProvenanceRecord provenance;

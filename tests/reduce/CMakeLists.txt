@@ -15,11 +15,6 @@ gtest_discover_tests(reduce_tests PROPERTIES LABELS reduce DISCOVERY_TIMEOUT 60)
 
 add_library(orowan_reduce_synthetic_store STATIC synthetic_store.cpp)
 target_link_libraries(orowan_reduce_synthetic_store PUBLIC orowan_reduce)
-# The C API only: Open MPI's deprecated C++ bindings, pulled in by <mpi.h> in C++, are not linked.
-target_compile_definitions(orowan_reduce_synthetic_store PUBLIC OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
-# ... but the engine's objects include <mpi.h> without that definition and then need them.
-find_package(MPI REQUIRED COMPONENTS CXX)
-target_link_libraries(orowan_reduce_synthetic_store PUBLIC MPI::MPI_CXX)
 add_executable(reduce_store_tests store_reduction_test.cpp mpi_test_main.cpp)
 target_link_libraries(reduce_store_tests PRIVATE orowan_reduce_synthetic_store GTest::gtest)
 gtest_discover_tests(reduce_store_tests PROPERTIES LABELS reduce DISCOVERY_TIMEOUT 60)
@@ -45,3 +40,49 @@ set_tests_properties(reduce_figures_command PROPERTIES LABELS reduce
                      FIXTURES_REQUIRED reduce_figure_store FIXTURES_SETUP reduce_figure_files)
 set_tests_properties(reduce_figures_exist PROPERTIES LABELS reduce
                      FIXTURES_REQUIRED reduce_figure_files)
+
+# The same with every shear run failed: the table is empty, and every figure but the
+# configuration (drawn from a relaxed state) says "no data" in its panels instead of drawing
+# empty frames.
+set(empty_store ${CMAKE_CURRENT_BINARY_DIR}/synthetic_all_failed.h5)
+set(empty_directory ${CMAKE_CURRENT_BINARY_DIR}/synthetic_all_failed_figures)
+add_test(NAME reduce_empty_figures_store
+         COMMAND reduce_synthetic_campaign_store ${empty_store} --all-failed)
+add_test(NAME reduce_empty_figures_command
+         COMMAND ${CMAKE_COMMAND} -E env OROWAN_PYTHON=${OROWAN_PYTHON}
+                 $<TARGET_FILE:orowan> reduce ${empty_store} --figures ${empty_directory}
+                 --csv ${CMAKE_CURRENT_BINARY_DIR}/synthetic_all_failed.csv)
+set_tests_properties(reduce_empty_figures_store PROPERTIES LABELS reduce
+                     FIXTURES_SETUP reduce_empty_store)
+add_test(NAME reduce_empty_figures_exist
+         COMMAND ${CMAKE_COMMAND} -DDIRECTORY=${empty_directory} -DEMPTY_TABLE=ON
+                 -DCSV=${CMAKE_CURRENT_BINARY_DIR}/synthetic_all_failed.csv
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_figures.cmake)
+set_tests_properties(reduce_empty_figures_exist PROPERTIES LABELS reduce
+                     FIXTURES_REQUIRED reduce_empty_files)
+set_tests_properties(reduce_empty_figures_command PROPERTIES LABELS reduce
+  FIXTURES_REQUIRED reduce_empty_store FIXTURES_SETUP reduce_empty_files
+  PASS_REGULAR_EXPRESSION "friction_and_damping: 3 panel\\(s\\) without data.*empirical_fit: 2 panel\\(s\\) without data")
+
+# The demo store of scripts/demo, when CMake is given one (-DOROWAN_REDUCE_DEMO_STORE=out/demo.h5):
+# reduced on a copy, every figure present.
+set(OROWAN_REDUCE_DEMO_STORE "" CACHE FILEPATH "demo store whose reduction and figures CTest checks")
+if(OROWAN_REDUCE_DEMO_STORE)
+  set(demo_copy ${CMAKE_CURRENT_BINARY_DIR}/demo_copy.h5)
+  set(demo_directory ${CMAKE_CURRENT_BINARY_DIR}/demo_figures)
+  add_test(NAME reduce_demo_copy
+           COMMAND ${CMAKE_COMMAND} -E copy ${OROWAN_REDUCE_DEMO_STORE} ${demo_copy})
+  add_test(NAME reduce_demo_command
+           COMMAND ${CMAKE_COMMAND} -E env OROWAN_PYTHON=${OROWAN_PYTHON}
+                   $<TARGET_FILE:orowan> reduce ${demo_copy} --figures ${demo_directory}
+                   --csv ${CMAKE_CURRENT_BINARY_DIR}/demo_copy.csv)
+  add_test(NAME reduce_demo_figures_exist
+           COMMAND ${CMAKE_COMMAND} -DDIRECTORY=${demo_directory}
+                   -DCSV=${CMAKE_CURRENT_BINARY_DIR}/demo_copy.csv
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_figures.cmake)
+  set_tests_properties(reduce_demo_copy PROPERTIES LABELS reduce FIXTURES_SETUP reduce_demo_store)
+  set_tests_properties(reduce_demo_command PROPERTIES LABELS reduce
+                       FIXTURES_REQUIRED reduce_demo_store FIXTURES_SETUP reduce_demo_files)
+  set_tests_properties(reduce_demo_figures_exist PROPERTIES LABELS reduce
+                       FIXTURES_REQUIRED reduce_demo_files)
+endif()

@@ -20,8 +20,8 @@ inline double ar1_stationary_sd(double phi, double innovation_sd) {
 
 inline double ar1_mean_standard_error(std::size_t n, double phi, double stationary_sd) {
   const double count = static_cast<double>(n);
-  const double bracket = (1.0 + phi) / (1.0 - phi) -
-                         2.0 * phi * (1.0 - std::pow(phi, count)) / (count * (1.0 - phi) * (1.0 - phi));
+  const double bracket = (1.0 + phi) / (1.0 - phi) - 2.0 * phi * (1.0 - std::pow(phi, count)) /
+                                                         (count * (1.0 - phi) * (1.0 - phi));
   return stationary_sd * std::sqrt(bracket / count);
 }
 

@@ -65,7 +65,8 @@ TEST(CollapseQuality, ResidualScatterIsTheNoiseAboutTheMasterCurve) {
   double mean = 0.0;
   for (const double mu : data.mu_b) mean += std::log(mu) / data.mu_b.size();
   double variance = 0.0;
-  for (const double mu : data.mu_b) variance += std::pow(std::log(mu) - mean, 2) / (data.mu_b.size() - 1);
+  for (const double mu : data.mu_b)
+    variance += std::pow(std::log(mu) - mean, 2) / (data.mu_b.size() - 1);
   EXPECT_NEAR(collapse.quality, collapse.residual_standard_deviation / std::sqrt(variance), 1e-12);
 }
 

@@ -29,8 +29,8 @@ std::vector<FrictionSample> study_grid() {
         for (const double friction : {0.0, 1e-3, 1e-2, 0.1, 0.3})
           for (const double restitution : {0.2, 0.4, 0.6, 0.8}) {
             const auto geometry = kernel::bicrystal_geometry({cells_x, rows, alpha}, material);
-            const double ratio = engine::dislocation_speed(geometry, rate) /
-                                 engine::sound_speed(material, alpha);
+            const double ratio =
+                engine::dislocation_speed(geometry, rate) / engine::sound_speed(material, alpha);
             if (ratio > 0.6) continue;
             grid.push_back({0.0, friction, kernel::tsuji_kappa(restitution), alpha, ratio});
           }
@@ -150,9 +150,10 @@ TEST(PlateauFit, RecoversInterceptAndSlopeFromTheLowestRateSingleDislocationRuns
   std::vector<ReducedRun> runs;
   for (int repeat = 0; repeat < 4; ++repeat)
     for (const double friction : {0.0, 1e-4, 1e-3, 1e-2, 0.03})
-      runs.push_back(plateau_run(0.003, friction, mu_0 + slope * friction + noise(random), sd, true));
-  runs.push_back(plateau_run(0.003, 0.0, 0.5, sd, false));   // broken crystal: excluded
-  runs.push_back(plateau_run(0.3, 0.0, 0.2, sd, true));      // faster: excluded
+      runs.push_back(
+          plateau_run(0.003, friction, mu_0 + slope * friction + noise(random), sd, true));
+  runs.push_back(plateau_run(0.003, 0.0, 0.5, sd, false));  // broken crystal: excluded
+  runs.push_back(plateau_run(0.3, 0.0, 0.2, sd, true));     // faster: excluded
   const PlateauFit fit = fit_plateau(runs, {});
   ASSERT_TRUE(fit.determined) << fit.reason;
   EXPECT_EQ(fit.run_count, 20u);

@@ -1,12 +1,11 @@
 // GoogleTest main for tests that write stores through the engine (MPI singleton, one rank).
 
 #include <gtest/gtest.h>
-#include <mpi.h>
+
+#include "engine/mpi/environment.hpp"
 
 int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
+  const orowan::mpi::Environment mpi(argc, argv);
   ::testing::InitGoogleTest(&argc, argv);
-  const int result = RUN_ALL_TESTS();
-  MPI_Finalize();
-  return result;
+  return RUN_ALL_TESTS();
 }

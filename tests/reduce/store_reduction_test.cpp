@@ -48,11 +48,21 @@ constexpr std::size_t short_run = 4, failed_run = 5, short_records = 40;
 constexpr double phi_stress = 0.9, phi_deficit = 0.7;
 
 // The truth of shear run k.
-double pressure(std::size_t k) { return 1000.0 * (1.0 + static_cast<double>(k)); }
-double friction_truth(std::size_t k) { return 0.01 * (1.0 + static_cast<double>(k)); }
-double deficit_truth(std::size_t k) { return 5.0 + static_cast<double>(k); }
-double pressure_sd(std::size_t k) { return 0.05 * pressure(k); }
-double shear_noise_sd(std::size_t k) { return 0.002 * pressure(k); }
+double pressure(std::size_t k) {
+  return 1000.0 * (1.0 + static_cast<double>(k));
+}
+double friction_truth(std::size_t k) {
+  return 0.01 * (1.0 + static_cast<double>(k));
+}
+double deficit_truth(std::size_t k) {
+  return 5.0 + static_cast<double>(k);
+}
+double pressure_sd(std::size_t k) {
+  return 0.05 * pressure(k);
+}
+double shear_noise_sd(std::size_t k) {
+  return 0.002 * pressure(k);
+}
 constexpr double deficit_sd = 1.0;
 
 // sigma_yy = P + a, sigma_xy = -mu sigma_yy + b, deficit = D + c after a transient over the
@@ -84,8 +94,8 @@ class StoreReduction : public ::testing::Test {
     path_ = (std::filesystem::temp_directory_path() /
              ("orowan_reduce_test_" + std::to_string(::getpid()) + ".h5"))
                 .string();
-    testing::SyntheticStore spec{.yaml = campaign_yaml, .series = known_series,
-                                 .failed_shear_runs = {failed_run}};
+    testing::SyntheticStore spec{
+        .yaml = campaign_yaml, .series = known_series, .failed_shear_runs = {failed_run}};
     testing::write_synthetic_store(path_, spec);
     reduction_ = new Reduction(reduce_store(path_, {}));
   }
@@ -124,7 +134,8 @@ TEST_F(StoreReduction, SteadyMeansAndErrorsMatchTheKnownSeries) {
     EXPECT_EQ(r.records, static_cast<std::int64_t>(records));
     EXPECT_EQ(r.window_records, static_cast<std::int64_t>(window));
     const double se_yy = ar1_mean_standard_error(window, phi_stress, pressure_sd(k));
-    const double se_mu = ar1_mean_standard_error(window, phi_stress, shear_noise_sd(k)) / pressure(k);
+    const double se_mu =
+        ar1_mean_standard_error(window, phi_stress, shear_noise_sd(k)) / pressure(k);
     const double se_deficit = ar1_mean_standard_error(window, phi_deficit, deficit_sd);
     EXPECT_NEAR(r.sigma_yy, pressure(k), 4.0 * se_yy);
     EXPECT_NEAR(r.sigma_yy_error / se_yy, 1.0, 0.45);

@@ -1,18 +1,19 @@
-// reduce_synthetic_campaign_store OUT.h5: a synthetic store of a small campaign grid (2 sizes,
-// 3 alpha, 6 rates, 2 mu_p, 2 e) for the figure test. Its series follow the study's empirical
-// friction law with AR(1) noise after a transient, so every figure has data:
+// reduce_synthetic_campaign_store OUT.h5 [--all-failed]: a synthetic store of a small campaign grid
+// (2 sizes, 3 alpha, 6 rates, 2 mu_p, 2 e) for the figure test. Its series follow the study's
+// empirical friction law with AR(1) noise after a transient, so every figure has data:
 //   sigma_yy = P = k_n (alpha d)^{3/2} / d^2 (a Hertz contact force per d^2),
 //   sigma_xy = -mu_b P with mu_b = 2.3e-4 + 2.0 mu_p + 0.33 kappa alpha^{1/2} x + 0.72 x^3,
 //   N(6-Z)   = (0.1 + 3 x^2) / alpha^{3/2}    (x = v_d/v_s; single dislocation below x ~ 0.37),
 // and its final configurations are the frozen bicrystals with their contact numbers.
-
-#include <mpi.h>
+// --all-failed marks every shear run failed (the figures must then say "no data").
 
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 
 #include "engine/campaign/dislocation_speeds.hpp"
+#include "engine/mpi/environment.hpp"
 #include "kernel/bicrystal.hpp"
 #include "kernel/material.hpp"
 #include "kernel/tsuji_damping.hpp"
@@ -49,8 +50,8 @@ orowan::engine::RecordedSeries law_series(const orowan::engine::PlannedRun& run,
                    orowan::engine::sound_speed(material, alpha);
   orowan::reduce::EmpiricalModel law;
   law.parameters = orowan::reduce::EmpiricalModel::study;
-  const double mu_b = law.mu_b({0.0, run.shear.friction,
-                                orowan::kernel::tsuji_kappa(run.scene.restitution), alpha, x});
+  const double mu_b = law.mu_b(
+      {0.0, run.shear.friction, orowan::kernel::tsuji_kappa(run.scene.restitution), alpha, x});
   const double pressure =
       orowan::kernel::hertz_stiffness(material) * std::pow(alpha * d, 1.5) / (d * d);
   const double deficit = (0.1 + 3.0 * x * x) / std::pow(alpha, 1.5);
@@ -72,13 +73,17 @@ orowan::engine::RecordedSeries law_series(const orowan::engine::PlannedRun& run,
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: %s OUT.h5\n", argv[0]);
+  const bool all_failed = argc == 3 && std::string(argv[2]) == "--all-failed";
+  if (argc != 2 && !all_failed) {
+    std::fprintf(stderr, "usage: %s OUT.h5 [--all-failed]\n", argv[0]);
     return 2;
   }
-  MPI_Init(&argc, &argv);
-  orowan::reduce::testing::SyntheticStore spec{.yaml = campaign_yaml, .series = law_series};
+  const orowan::mpi::Environment mpi(argc, argv);
+  orowan::reduce::testing::SyntheticStore spec;
+  spec.yaml = campaign_yaml;
+  spec.series = law_series;
+  if (all_failed)
+    for (std::size_t k = 0; k < 144; ++k) spec.failed_shear_runs.insert(k);
   orowan::reduce::testing::write_synthetic_store(argv[1], spec);
-  MPI_Finalize();
   return 0;
 }

@@ -26,9 +26,11 @@ engine::RecordedSeries zero_series(const engine::PlannedRun& run, std::size_t re
   engine::RecordedSeries series;
   for (auto& column : series.columns) column.assign(records, 0.0);
   for (std::size_t t = 0; t < records; ++t) {
-    const double step = static_cast<double>((t + 1) * static_cast<std::size_t>(run.record_interval));
+    const double step =
+        static_cast<double>((t + 1) * static_cast<std::size_t>(run.record_interval));
     series.columns[observable_index("step")][t] = step;
-    series.columns[observable_index("strain")][t] = run.shear.shear_rate * run.scene.time_step * step;
+    series.columns[observable_index("strain")][t] =
+        run.shear.shear_rate * run.scene.time_step * step;
   }
   return series;
 }
@@ -61,7 +63,8 @@ engine::RunPlan write_synthetic_store(const std::string& path, const SyntheticSt
     }
     const engine::RecordedSeries series = spec.series(run, shear_index);
     store.series().write(shear_index, series);
-    if (spec.final_states) store.final_states().write(shear_index, engine::particle_state(simulation));
+    if (spec.final_states)
+      store.final_states().write(shear_index, engine::particle_state(simulation));
     record.series_length = static_cast<std::int64_t>(series.size());
     store.runs().write_record(row, record);
   }

@@ -24,9 +24,9 @@ using SeriesMaker =
     std::function<engine::RecordedSeries(const engine::PlannedRun& run, std::size_t shear_index)>;
 
 struct SyntheticStore {
-  std::string yaml;        // the campaign (validated by engine::parse_campaign)
-  SeriesMaker series;      // the recorded series of each shear run (any length <= records)
-  std::set<std::size_t> failed_shear_runs;   // marked failed instead of done
+  std::string yaml;    // the campaign (validated by engine::parse_campaign)
+  SeriesMaker series;  // the recorded series of each shear run (any length <= records)
+  std::set<std::size_t> failed_shear_runs;  // marked failed instead of done
   bool final_states = true;  // frozen bicrystal with its contact numbers as final configuration
   bool relaxed_states = true;
 };
