@@ -22,6 +22,7 @@
 #include "engine/campaign/kernel_speed_calibration.hpp"
 #include "engine/campaign/run_plan.hpp"
 #include "engine/campaign/schedule_estimate.hpp"
+#include "engine/campaign/spin_stability.hpp"
 
 namespace orowan::app {
 namespace {
@@ -144,6 +145,8 @@ void print_plan(const PlanOptions& options, const engine::Campaign& campaign,
       "friction; engine/campaign/cost_model.hpp)\n",
       speed.frictionless, speed.frictional);
   print_by_size(plan);
+  if (const std::string spin = engine::describe_spin_instability(campaign); !spin.empty())
+    spdlog::warn("{}", spin);
 
   const engine::ScheduleEstimate schedule = engine::estimate_schedule(plan, options.cores);
   const engine::PlannedRun& longest = plan.runs[schedule.longest_run];

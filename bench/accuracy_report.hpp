@@ -115,6 +115,12 @@ inline void print_budget(const AccuracyPlan& plan, const AccuracyBudget& budget,
   for (const double m : plan.multipliers) fmt::print("{} ", m);
   fmt::print("then +1 until a run fails (at most {}); linear stability bound m = {:.2f}\n",
              plan.max_multiplier, linear_stability_multiplier(plan));
+  fmt::print(
+      "  frictional runs: stick contacts' spins are stable up to m = {:.2f} (dt_spin, "
+      "kernel/stability.hpp); above it their contacts slide where they should stick\n",
+      kernel::max_stable_spin_time_step(plan.scene.material, plan.scene.shape.alpha,
+                                        plan.scene.restitution) /
+          dt0);
   fmt::print("  {:>8} {:>6} {:>6} {:>8} {:>12} {:>9}\n", "rate", "mu_p", "m", "strain", "steps",
              "core-s");
   for (const PlannedShearRun& run : budget.runs) {

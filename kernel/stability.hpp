@@ -15,6 +15,7 @@
 #include <numbers>
 
 #include "material.hpp"
+#include "tsuji_damping.hpp"
 
 namespace orowan::kernel {
 
@@ -26,6 +27,49 @@ inline double lattice_contact_time(const Material& material, double alpha) {
 
 inline double max_stable_time_step(const Material& material, double alpha) {
   return lattice_contact_time(material, alpha) / 5.0;
+}
+
+// Spin stability of stick contacts (frictional runs only).
+//
+// A sticking Mindlin contact couples the spins of its spheres through the tangential spring
+// k_t sqrt(xi) and the tangential damping eta_t, which LAMMPS `tangential mindlin NULL 1.0` sets
+// equal to the normal Tsuji coefficient eta = kappa(e) sqrt(m_eff k_n) xi^{1/4}. The contact
+// point slides at (d/2)(omega_i + omega_j) when the spheres do not translate, so the mode in
+// which every sphere of the lattice spins alike (gears that jam) is the stiffest: with six
+// contacts of lever arm d/2 and I = m d^2 / 10,
+//   d^2 theta/dt^2 = -(30/m) (k_t sqrt(xi) theta + eta d theta/dt).
+// fix nve/sphere evaluates eta with the half-step spin, so the damping term is integrated
+// explicitly. For x'' = -w^2 x - lambda x' this scheme has the characteristic polynomial
+// z^2 - (2 - a - b) z + (1 - a) with a = lambda dt, b = (w dt)^2, and is stable for
+// 2a + b < 4 (Jury criterion; a < 2 follows). Solved for dt:
+//   dt_spin = (-60 eta/m + sqrt((60 eta/m)^2 + 480 k_t sqrt(xi)/m)) / (60 k_t sqrt(xi)/m).
+// Beyond it, stick contacts are unstable: the Coulomb cap bounds the growth, so a run does not
+// blow up, but the spins ring at the time step and friction acts as if the contacts slipped
+// (mu_b biased low; bench/accuracy.md). The damping grows as e falls and with alpha, so the
+// bound is lowest at e 0.2, alpha 0.09: 7.5e-6 s < the study's 8.9e-6 s. At e 0.4, alpha 0.05
+// it is 1.25e-5 s = 1.4 dt_0, where the accuracy report sees friction lost.
+// Evaluated at the pre-load overlap alpha d, like the bound above.
+struct StickSpinMode {
+  double damping_rate = 0.0;    // lambda = 30 eta / m [1/s]
+  double stiffness_rate = 0.0;  // w^2 = 30 k_t sqrt(xi) / m [1/s^2]
+};
+
+inline StickSpinMode stick_spin_mode(const Material& material, double alpha, double restitution) {
+  const double overlap = alpha * material.diameter;
+  const double mass = particle_mass(material);
+  const double damping = tsuji_kappa(restitution) *
+                         std::sqrt(effective_mass(material) * hertz_stiffness(material)) *
+                         std::sqrt(std::sqrt(overlap));  // eta [kg/s], as in hertz_tsuji.hpp
+  return {30.0 * damping / mass, 30.0 * mindlin_stiffness(material) * std::sqrt(overlap) / mass};
+}
+
+// The root of 2 lambda dt + w^2 dt^2 = 4.
+inline double max_stable_spin_time_step(const Material& material, double alpha,
+                                        double restitution) {
+  const StickSpinMode mode = stick_spin_mode(material, alpha, restitution);
+  const double linear = 2.0 * mode.damping_rate;
+  return (-linear + std::sqrt(linear * linear + 16.0 * mode.stiffness_rate)) /
+         (2.0 * mode.stiffness_rate);
 }
 
 }  // namespace orowan::kernel

@@ -64,25 +64,38 @@ set_tests_properties(reduce_empty_figures_command PROPERTIES LABELS reduce
   FIXTURES_REQUIRED reduce_empty_store FIXTURES_SETUP reduce_empty_files
   PASS_REGULAR_EXPRESSION "friction_and_damping: 3 panel\\(s\\) without data.*empirical_fit: 2 panel\\(s\\) without data")
 
-# The demo store of scripts/demo, when CMake is given one (-DOROWAN_REDUCE_DEMO_STORE=out/demo.h5):
-# reduced on a copy, every figure present.
+# The demo campaign (campaigns/demo.yaml, ~13 core-minutes) run into the build directory, or the
+# store of scripts/demo when CMake is given one (-DOROWAN_REDUCE_DEMO_STORE=out/demo.h5); then
+# reduced on a copy (as scripts/demo does: the second half of each series), every figure present.
 set(OROWAN_REDUCE_DEMO_STORE "" CACHE FILEPATH "demo store whose reduction and figures CTest checks")
+set(demo_copy ${CMAKE_CURRENT_BINARY_DIR}/demo_copy.h5)
+set(demo_directory ${CMAKE_CURRENT_BINARY_DIR}/demo_figures)
 if(OROWAN_REDUCE_DEMO_STORE)
-  set(demo_copy ${CMAKE_CURRENT_BINARY_DIR}/demo_copy.h5)
-  set(demo_directory ${CMAKE_CURRENT_BINARY_DIR}/demo_figures)
   add_test(NAME reduce_demo_copy
            COMMAND ${CMAKE_COMMAND} -E copy ${OROWAN_REDUCE_DEMO_STORE} ${demo_copy})
-  add_test(NAME reduce_demo_command
-           COMMAND ${CMAKE_COMMAND} -E env OROWAN_PYTHON=${OROWAN_PYTHON}
-                   $<TARGET_FILE:orowan> reduce ${demo_copy} --figures ${demo_directory}
-                   --csv ${CMAKE_CURRENT_BINARY_DIR}/demo_copy.csv)
-  add_test(NAME reduce_demo_figures_exist
-           COMMAND ${CMAKE_COMMAND} -DDIRECTORY=${demo_directory}
-                   -DCSV=${CMAKE_CURRENT_BINARY_DIR}/demo_copy.csv
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_figures.cmake)
-  set_tests_properties(reduce_demo_copy PROPERTIES LABELS reduce FIXTURES_SETUP reduce_demo_store)
-  set_tests_properties(reduce_demo_command PROPERTIES LABELS reduce
-                       FIXTURES_REQUIRED reduce_demo_store FIXTURES_SETUP reduce_demo_files)
-  set_tests_properties(reduce_demo_figures_exist PROPERTIES LABELS reduce
-                       FIXTURES_REQUIRED reduce_demo_files)
+else()
+  set(demo_store ${CMAKE_CURRENT_BINARY_DIR}/demo.h5)
+  string(REPLACE ";" " " demo_mpiexec_flags "${OROWAN_MPIEXEC_FLAGS}")
+  add_test(NAME reduce_demo_campaign
+           COMMAND ${CMAKE_COMMAND} -DOROWAN=$<TARGET_FILE:orowan> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                   "-DMPIEXEC_FLAGS=${demo_mpiexec_flags}"
+                   -DCAMPAIGN=${PROJECT_SOURCE_DIR}/campaigns/demo.yaml -DSTORE=${demo_store}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_demo_campaign.cmake)
+  set_tests_properties(reduce_demo_campaign PROPERTIES LABELS "reduce;demo" TIMEOUT 1500
+                       RUN_SERIAL TRUE FIXTURES_SETUP reduce_demo_run)
+  add_test(NAME reduce_demo_copy COMMAND ${CMAKE_COMMAND} -E copy ${demo_store} ${demo_copy})
+  set_tests_properties(reduce_demo_copy PROPERTIES FIXTURES_REQUIRED reduce_demo_run)
 endif()
+add_test(NAME reduce_demo_command
+         COMMAND ${CMAKE_COMMAND} -E env OROWAN_PYTHON=${OROWAN_PYTHON}
+                 $<TARGET_FILE:orowan> reduce ${demo_copy} --window 0.5 --figures ${demo_directory}
+                 --csv ${CMAKE_CURRENT_BINARY_DIR}/demo_copy.csv)
+add_test(NAME reduce_demo_figures_exist
+         COMMAND ${CMAKE_COMMAND} -DDIRECTORY=${demo_directory}
+                 -DCSV=${CMAKE_CURRENT_BINARY_DIR}/demo_copy.csv
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_figures.cmake)
+set_tests_properties(reduce_demo_copy PROPERTIES LABELS reduce FIXTURES_SETUP reduce_demo_store)
+set_tests_properties(reduce_demo_command PROPERTIES LABELS reduce
+                     FIXTURES_REQUIRED reduce_demo_store FIXTURES_SETUP reduce_demo_files)
+set_tests_properties(reduce_demo_figures_exist PROPERTIES LABELS reduce
+                     FIXTURES_REQUIRED reduce_demo_files)
