@@ -1,13 +1,14 @@
 // `orowan simulate`: one relaxation and one shear run of the bicrystal, without MPI or a
-// campaign. Prints the steady stress ratio and writes the recorded series to an HDF5 file:
+// campaign. Prints the steady stress ratio (and, with --energy-balance, the energy balance of the
+// shear run, kernel/energy_balance.hpp) and writes the recorded series to an HDF5 file:
 //   /series/<observable>   1-D float64, one entry per record (observables.hpp names)
 //   /final/<field>         x, y, vx, vy, omega, contacts of the final configuration
 //   attributes of /        the parameters (N_x, N_y, alpha, e, mu_p, shear_rate, dt, steps)
 
+#include <spdlog/spdlog.h>
+
 #include <chrono>
 #include <vector>
-
-#include <spdlog/spdlog.h>
 
 #include "app/commands.hpp"
 #include "engine/hdf5/dataset.hpp"
@@ -27,6 +28,7 @@ struct SimulateOptions {
   long record_interval = 100;
   double steady_fraction = 0.2;
   bool allow_unstable_time_step = false;
+  bool energy_balance = false;
   std::string output = "simulate.h5";
 };
 
@@ -35,14 +37,32 @@ struct RecordedSeries {
   std::vector<std::pair<const char*, std::vector<double>>> columns;
 
   void append(const kernel::Observables& o) {
-    const double values[] = {static_cast<double>(o.step), o.strain, o.sigma_xx, o.sigma_yy,
-                             o.sigma_xy, o.sigma_yx, o.coordination, o.coordination_deficit,
-                             o.kinetic_energy, o.elastic_energy, o.wall_force_x, o.wall_force_y,
+    const double values[] = {static_cast<double>(o.step),
+                             o.strain,
+                             o.sigma_xx,
+                             o.sigma_yy,
+                             o.sigma_xy,
+                             o.sigma_yx,
+                             o.coordination,
+                             o.coordination_deficit,
+                             o.kinetic_energy,
+                             o.elastic_energy,
+                             o.wall_force_x,
+                             o.wall_force_y,
                              o.wall_displacement};
-    static constexpr const char* names[] = {
-        "step",         "strain",         "sigma_xx",       "sigma_yy",     "sigma_xy",
-        "sigma_yx",     "coordination",   "coordination_deficit",           "kinetic_energy",
-        "elastic_energy", "wall_force_x", "wall_force_y",   "wall_displacement"};
+    static constexpr const char* names[] = {"step",
+                                            "strain",
+                                            "sigma_xx",
+                                            "sigma_yy",
+                                            "sigma_xy",
+                                            "sigma_yx",
+                                            "coordination",
+                                            "coordination_deficit",
+                                            "kinetic_energy",
+                                            "elastic_energy",
+                                            "wall_force_x",
+                                            "wall_force_y",
+                                            "wall_displacement"};
     if (columns.empty()) {
       for (const char* name : names) columns.emplace_back(name, std::vector<double>{});
     }
@@ -86,6 +106,25 @@ void write_output(const SimulateOptions& options, const kernel::Simulation& simu
                                    std::vector<std::int32_t>(contacts.begin(), contacts.end()));
 }
 
+// The energy balance of the shear run, W_wall = dK + dU_n + dU_t + D_n + D_t + residual.
+void print_energy_balance(const kernel::EnergyBalance& b) {
+  fmt::print("energy balance of the shear run ({} steps) [J]:\n", b.steps);
+  const auto line = [](const char* name, double value) {
+    fmt::print("  {:<42} {:+.6e}\n", name, value);
+  };
+  line("work done by the top wall W_wall", b.wall_work);
+  line("kinetic energy change dK", b.kinetic_change);
+  line("Hertz (normal elastic) energy change dU_n", b.normal_elastic_change);
+  line("Mindlin spring energy change dU_t", b.tangential_elastic_change);
+  line("normal Tsuji damping D_n", b.normal_damping);
+  line("tangential dissipation D_t", b.tangential_dissipation);
+  line("residual W_wall - (dK+dU_n+dU_t+D_n+D_t)", b.residual());
+  if (b.wall_work != 0.0) {
+    fmt::print("  residual / W_wall = {:.3g} (O(dt^2): velocity Verlet's energy error)\n",
+               b.residual() / b.wall_work);
+  }
+}
+
 int simulate(const SimulateOptions& options) {
   kernel::validate(options.scene, options.allow_unstable_time_step);
   kernel::validate(options.shear);
@@ -96,8 +135,7 @@ int simulate(const SimulateOptions& options) {
   kernel::Simulation simulation(options.scene);
   spdlog::info("relaxing ({}, {}), alpha {}, e {}: {} particles, {} steps",
                options.scene.shape.cells_x, options.scene.shape.rows, options.scene.shape.alpha,
-               options.scene.restitution, simulation.particles().size(),
-               options.relaxation_steps);
+               options.scene.restitution, simulation.particles().size(), options.relaxation_steps);
   simulation.start_relaxation();
   simulation.advance(options.relaxation_steps);
   if (simulation.failure()) {
@@ -108,12 +146,14 @@ int simulate(const SimulateOptions& options) {
   spdlog::info("shearing at rate {} /s with mu_p = {}: {} steps", options.shear.shear_rate,
                options.shear.friction, options.shear_steps);
   simulation.start_shear(options.shear);
+  if (options.energy_balance) simulation.enable_energy_balance(true);
   RecordedSeries series;
   simulation.advance(options.shear_steps, options.record_interval,
                      [&](const kernel::Observables& o) { series.append(o); });
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
   write_output(options, simulation, series);
+  if (options.energy_balance) print_energy_balance(simulation.energy_balance());
   if (simulation.failure()) {
     spdlog::error("shear failed at step {}: {}", simulation.failure()->step,
                   simulation.failure()->reason);
@@ -182,13 +222,17 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
   command->add_option("--record-interval", options->record_interval, "steps between records")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  command->add_option("--steady-fraction", options->steady_fraction,
-                      "final fraction of the series averaged for mu_b")
+  command
+      ->add_option("--steady-fraction", options->steady_fraction,
+                   "final fraction of the series averaged for mu_b")
       ->check(CLI::Range(0.01, 1.0))
       ->capture_default_str();
   command->add_flag("--allow-unstable-time-step", options->allow_unstable_time_step,
                     "accept a time step above the stability bound (the blow-up detector still "
                     "watches the run)");
+  command->add_flag("--energy-balance", options->energy_balance,
+                    "measure the energy balance of the shear run (wall work, kinetic and elastic "
+                    "energy changes, dissipation; costs extra time) and print it at the end");
   command->add_option("--output,-o", options->output, "HDF5 file for the time series")
       ->capture_default_str();
   command->callback([options, &exit_code] {

@@ -4,7 +4,7 @@ add_library(orowan_engine ${OROWAN_ENGINE_SOURCES})
 target_include_directories(orowan_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(orowan_engine PUBLIC ${HDF5_C_DEFINITIONS})
 target_link_libraries(orowan_engine PUBLIC orowan_kernel MPI::MPI_C ${HDF5_C_LIBRARIES} yaml-cpp
-                      spdlog::spdlog)
+                      spdlog::spdlog orowan_statistics)
 target_compile_definitions(orowan_engine PUBLIC OROWAN_VERSION="${PROJECT_VERSION}"
                            OROWAN_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
                            OROWAN_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")

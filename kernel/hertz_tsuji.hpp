@@ -16,14 +16,24 @@
 
 namespace orowan::kernel {
 
+// Hertz elastic force k_n xi^{3/2} [N] (sqrt_overlap = sqrt(xi), which the caller has), and its
+// potential, the integral of the force over the overlap, U = (2/5) k_n xi^{5/2} [J]: the one
+// place of both formulas (pair loop, observables, energy balance).
+inline double hertz_elastic_force(double normal_stiffness, double overlap, double sqrt_overlap) {
+  return normal_stiffness * overlap * sqrt_overlap;
+}
+inline double hertz_elastic_energy(double normal_stiffness, double overlap) {
+  return 0.4 * normal_stiffness * overlap * overlap * std::sqrt(overlap);
+}
+
 // The normal contact of one pair, kept for the tangential sub-model.
 struct NormalContact {
   bool touching;
-  double nx, ny;       // unit normal from j to i
-  double overlap;      // xi [m]
-  double sqrt_overlap; // sqrt(xi)
-  double damping;      // eta [kg/s]
-  double force;        // F_n [N], positive = repulsive
+  double nx, ny;        // unit normal from j to i
+  double overlap;       // xi [m]
+  double sqrt_overlap;  // sqrt(xi)
+  double damping;       // eta [kg/s]
+  double force;         // F_n [N], positive = repulsive
 };
 
 inline NormalContact hertz_tsuji_normal(const ContactConstants& c, const PairKinematics& k) {
@@ -39,7 +49,8 @@ inline NormalContact hertz_tsuji_normal(const ContactConstants& c, const PairKin
   n.sqrt_overlap = std::sqrt(n.overlap);
   n.damping = c.damping_prefactor * std::sqrt(n.sqrt_overlap);
   const double normal_velocity = k.dvx * n.nx + k.dvy * n.ny;  // = -v_n
-  n.force = c.normal_stiffness * n.overlap * n.sqrt_overlap - n.damping * normal_velocity;
+  n.force = hertz_elastic_force(c.normal_stiffness, n.overlap, n.sqrt_overlap) -
+            n.damping * normal_velocity;
   return n;
 }
 

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "contact_constants.hpp"
+#include "hertz_tsuji.hpp"
 #include "neighbor_list.hpp"
 #include "particles.hpp"
 #include "stage_columns.hpp"
@@ -214,7 +215,6 @@ void sum_pair_forces(const NeighborList& list, const PairScratch& scratch, Parti
 // Pass 3: the sums of a recording step, from the pair vectors and forces of pass 1.
 inline void sum_pair_observables(const NeighborList& list, const PairScratch& scratch,
                                  double normal_stiffness, PairSums& sums) {
-  const double elastic_prefactor = 0.4 * normal_stiffness;
   double virial_xx = 0.0, virial_yy = 0.0, virial_xy = 0.0, virial_yx = 0.0;
   double contacts = 0.0, elastic = 0.0, max_overlap = 0.0;
   for (const NeighborList::Run& run : list.runs) {
@@ -235,7 +235,7 @@ inline void sum_pair_observables(const NeighborList& list, const PairScratch& sc
       virial_yx += w * pair_dy[k] * pair_fx[k];
       const double touching = overlap > 0.0 ? 1.0 : 0.0;
       contacts += touching * 2.0 * w;
-      elastic += elastic_prefactor * overlap * overlap * std::sqrt(overlap);
+      elastic += hertz_elastic_energy(normal_stiffness, overlap);
       max_overlap = std::max(max_overlap, overlap);
     }
   }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "bicrystal.hpp"
 #include "velocity_verlet.hpp"
@@ -70,6 +71,7 @@ void Simulation::start(WallProtocol protocol, double friction, double shear_rate
   history_current_ = false;
   compute_forces(/*update_history=*/false, /*record=*/true);
   finish_observables();
+  if (energy_meter_) start_energy_balance();
 }
 
 void Simulation::advance(long steps, long record_interval, const Recorder& recorder) {
@@ -86,6 +88,8 @@ void Simulation::advance(long steps, long record_interval, const Recorder& recor
 //   - rebuild the neighbour list if anything moved more than half the skin
 //   - forces (plus virial and contact count on recording steps), then the second half kick
 //     (by the pair loop, see pair_loop.hpp)
+// With the energy balance on, its two half-step work integrals bracket the forces (after the
+// drift, and after the forces but before the final half kick, which is then applied here).
 void Simulation::step_once(bool record) {
   const double dt = scene_.time_step;
   const std::size_t end = particles_.mobile_end;
@@ -97,10 +101,17 @@ void Simulation::step_once(bool record) {
     failure_ = Failure{step_, "non-finite position (NaN or inf)"};
     return;
   }
+  if (energy_meter_) energy_meter_->add_work_before_forces(particles_);
   const double half_skin = 0.5 * list_.skin;
   if (max_displacement_squared > half_skin * half_skin) rebuild_neighbor_list();
   if (failure_) return;
-  compute_forces(/*update_history=*/true, record, &kick);
+  if (energy_meter_) {
+    compute_forces(/*update_history=*/true, record);
+    energy_meter_->add_work_after_forces(list_, particles_, frictional_ ? &run_history_ : nullptr);
+    apply_final_half_kick(kick);
+  } else {
+    compute_forces(/*update_history=*/true, record, &kick);
+  }
   if (wall_.protocol == WallProtocol::relaxation) {
     wall_.velocity += 0.5 * dt * inverse_mass_ * wall_mean_force_;
     for (std::size_t i = end; i < particles_.size(); ++i) particles_.vx[i] = wall_.velocity;
@@ -184,10 +195,15 @@ void Simulation::rebuild_neighbor_list() {
   ++neighbor_builds_;
 }
 
-void Simulation::compute_forces(bool update_history, bool record, const HalfKick* kick) {
+ContactConstants Simulation::contact_constants() const {
   ContactConstants constants =
       make_contact_constants(scene_.material, scene_.restitution, friction_, scene_.time_step);
   if (damping_disabled_) constants.damping_prefactor = 0.0;
+  return constants;
+}
+
+void Simulation::compute_forces(bool update_history, bool record, const HalfKick* kick) {
+  const ContactConstants constants = contact_constants();
   if (frictional_) {
     const HertzMindlinTsuji law{constants};
     if (record) {
@@ -209,6 +225,63 @@ void Simulation::compute_forces(bool update_history, bool record, const HalfKick
   }
   if (frictional_) history_current_ = false;
   if (wall_.protocol == WallProtocol::relaxation) wall_mean_force_ = wall_.mean_force_x(particles_);
+}
+
+// The final half kick of velocity Verlet, as the pair loop applies it (pass 2 of
+// pair_loop.hpp, the same operations), for the steps where it must come after the energy
+// balance has read the half-step velocities.
+void Simulation::apply_final_half_kick(const HalfKick& kick) {
+  for (std::size_t i = kick.begin; i < kick.end; ++i) {
+    particles_.vx[i] += kick.velocity_factor * particles_.fx[i];
+    particles_.vy[i] += kick.velocity_factor * particles_.fy[i];
+    if (kick.spins) particles_.omega[i] += kick.spin_factor * particles_.torque[i];
+  }
+}
+
+void Simulation::enable_energy_balance(bool enabled) {
+  if (!enabled) {
+    energy_meter_.reset();
+    return;
+  }
+  energy_meter_.emplace();
+  start_energy_balance();
+}
+
+// Starts the balance from the current state. The meter needs the velocities the last forces
+// were evaluated with: the current ones right after a start (no kick), else the half-step ones,
+// recovered by undoing the final half kick on a copy (and, in relaxation, the wall's).
+void Simulation::start_energy_balance() {
+  const double kinetic =
+      mobile_kinetic_energy(particles_, 1.0 / inverse_mass_, 1.0 / inverse_inertia_);
+  const TangentialHistory* history = frictional_ ? &run_history_ : nullptr;
+  if (step_ == 0) {
+    energy_meter_->start(contact_constants(), list_, particles_, history, kinetic);
+    return;
+  }
+  Particles evaluated = particles_;
+  const HalfKick kick =
+      half_kick_of(evaluated, scene_.time_step, inverse_mass_, inverse_inertia_, frictional_);
+  for (std::size_t i = kick.begin; i < kick.end; ++i) {
+    evaluated.vx[i] -= kick.velocity_factor * evaluated.fx[i];
+    evaluated.vy[i] -= kick.velocity_factor * evaluated.fy[i];
+    if (kick.spins) evaluated.omega[i] -= kick.spin_factor * evaluated.torque[i];
+  }
+  if (wall_.protocol == WallProtocol::relaxation) {
+    const double wall_velocity =
+        wall_.velocity - 0.5 * scene_.time_step * inverse_mass_ * wall_mean_force_;
+    for (std::size_t i = evaluated.mobile_end; i < evaluated.size(); ++i) {
+      evaluated.vx[i] = wall_velocity;
+    }
+  }
+  energy_meter_->start(contact_constants(), list_, evaluated, history, kinetic);
+}
+
+EnergyBalance Simulation::energy_balance() const {
+  if (!energy_meter_) {
+    throw std::logic_error("energy balance is off: call enable_energy_balance(true) first");
+  }
+  return energy_meter_->balance(
+      mobile_kinetic_energy(particles_, 1.0 / inverse_mass_, 1.0 / inverse_inertia_));
 }
 
 const TangentialHistory& Simulation::tangential_history() const {
@@ -376,6 +449,7 @@ void Simulation::restore(const Checkpoint& c) {
   p.mobile_begin = static_cast<std::size_t>(state.at(4));
   p.mobile_end = static_cast<std::size_t>(state.at(5));
   failure_.reset();
+  if (energy_meter_) start_energy_balance();
 }
 
 }  // namespace orowan::kernel

@@ -5,12 +5,14 @@
 // shear at a rate and mu_p), which evaluates the initial forces without touching the
 // tangential history (LAMMPS `setup`), and is then advanced step by step. With mu_p = 0 the
 // frictionless law is used: no tangential history, no torques, no spin integration.
+// An optional energy balance (energy_balance.hpp) can be switched on; off, it costs nothing.
 
 #include <functional>
 #include <optional>
 
 #include "box.hpp"
 #include "checkpoint.hpp"
+#include "energy_balance.hpp"
 #include "failure.hpp"
 #include "hertz_mindlin_tsuji.hpp"
 #include "hertz_tsuji.hpp"
@@ -42,6 +44,13 @@ class Simulation {
   // Switches the Tsuji damping off (eta = 0), for tests of energy conservation: kappa(e) has no
   // root in (0, 1] (kappa(1) = 3e-4).
   void disable_damping(bool disabled) { damping_disabled_ = disabled; }
+  // Switches the energy balance on (it starts from the current state, and starts again at every
+  // start_* and restore) or off. On, each step pays one extra pass over the pairs and a few
+  // over the particles; the trajectory is the same bit for bit.
+  void enable_energy_balance(bool enabled);
+  bool energy_balance_enabled() const { return energy_meter_.has_value(); }
+  // The terms since the balance was (re)started; throws std::logic_error if it is off.
+  EnergyBalance energy_balance() const;
 
   // Advances `steps` steps; every step whose phase step count is a multiple of
   // `record_interval` (> 0) is a recording step and is handed to `recorder`. Stops early if
@@ -75,6 +84,9 @@ class Simulation {
   double move_top_wall();
   void rebuild_neighbor_list();
   void compute_forces(bool update_history, bool record, const HalfKick* kick = nullptr);
+  ContactConstants contact_constants() const;
+  void start_energy_balance();
+  void apply_final_half_kick(const HalfKick& kick);
   void finish_observables();
   void check_health_at_record();
 
@@ -102,6 +114,7 @@ class Simulation {
   Observables observables_;
   std::optional<Failure> failure_;
   HealthLimits health_limits_;
+  std::optional<EnergyBalanceMeter> energy_meter_;  // set while the energy balance is on
 };
 
 }  // namespace orowan::kernel

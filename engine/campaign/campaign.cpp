@@ -79,7 +79,9 @@ const std::vector<ExpectedKey> top_keys = {
     {"store", "the path of the HDF5 store, relative to the working directory"},
     {"material", "a map: density, diameter, youngs_modulus, poisson_ratio"},
     {"time_step", "the time step dt [s]"},
-    {"protocol", "a map: relaxation_steps, shear_steps, record_interval, checkpoint_interval"},
+    {"protocol",
+     "a map: relaxation_steps, shear_steps, record_interval, checkpoint_interval and, "
+     "optionally, adaptive_stop"},
     {"grid", "a map: sizes, alpha, shear_rate, friction, restitution"},
 };
 const std::vector<ExpectedKey> material_keys = {
@@ -93,6 +95,18 @@ const std::vector<ExpectedKey> protocol_keys = {
     {"shear_steps", "steps of every shear run, >= 1"},
     {"record_interval", "steps between two recorded observables, in [1, shear_steps]"},
     {"checkpoint_interval", "steps between two checkpoints of a running run, >= 1"},
+    {"adaptive_stop",
+     "a map: target_relative_error, min_strain, check_interval, window_fraction (optional: "
+     "without it every shear run takes shear_steps)",
+     /*optional=*/true},
+};
+const std::vector<ExpectedKey> adaptive_stop_keys = {
+    {"target_relative_error",
+     "the relative standard error of mu_b at which a run stops, in (0, 1)"},
+    {"min_strain", "the shear strain before which a run never stops, >= 0"},
+    {"check_interval", "steps between two stopping checks, a multiple of record_interval"},
+    {"window_fraction",
+     "the final fraction of the series averaged (the reducer's --window), in (0, 1]"},
 };
 const std::vector<ExpectedKey> grid_keys = {
     {"sizes", "a list of [N_x, N_y]"},
@@ -120,6 +134,42 @@ kernel::Material read_material(const YamlFields& fields, const YAML::Node& node)
   return material;
 }
 
+// A number in the open interval (low, high), or (low, high] if `high_included`.
+RangeCheck<double> within(double low, double high, bool high_included) {
+  return [=](const double& value) -> std::optional<std::string> {
+    if (value > low && (value < high || (high_included && value == high))) return std::nullopt;
+    return fmt::format("must be in ({}, {}{}", low, high, high_included ? "]" : ")");
+  };
+}
+
+AdaptiveStop read_adaptive_stop(const YamlFields& fields, const YAML::Node& node,
+                                const Protocol& protocol) {
+  const std::string key = "protocol.adaptive_stop";
+  fields.require_keys(node, key, adaptive_stop_keys);
+  AdaptiveStop stop;
+  stop.target_relative_error =
+      fields.number(node["target_relative_error"], key + ".target_relative_error",
+                    within(0.0, 1.0, /*high_included=*/false));
+  stop.min_strain = fields.number(node["min_strain"], key + ".min_strain",
+                                  [](const double& value) -> std::optional<std::string> {
+                                    if (value >= 0.0) return std::nullopt;
+                                    return "must be >= 0";
+                                  });
+  const long record_interval = protocol.record_interval;
+  stop.check_interval = fields.whole_number(
+      node["check_interval"], key + ".check_interval",
+      [record_interval](const long& value) -> std::optional<std::string> {
+        if (value >= 1 && value % record_interval == 0) return std::nullopt;
+        return fmt::format(
+            "must be a positive multiple of protocol.record_interval = {} (checks read the "
+            "recorded series)",
+            record_interval);
+      });
+  stop.window_fraction = fields.number(node["window_fraction"], key + ".window_fraction",
+                                       within(0.0, 1.0, /*high_included=*/true));
+  return stop;
+}
+
 Protocol read_protocol(const YamlFields& fields, const YAML::Node& node) {
   fields.require_keys(node, "protocol", protocol_keys);
   Protocol protocol;
@@ -138,6 +188,9 @@ Protocol read_protocol(const YamlFields& fields, const YAML::Node& node) {
       });
   protocol.checkpoint_interval =
       fields.whole_number(node["checkpoint_interval"], "protocol.checkpoint_interval", at_least(1));
+  if (node["adaptive_stop"]) {
+    protocol.adaptive_stop = read_adaptive_stop(fields, node["adaptive_stop"], protocol);
+  }
   return protocol;
 }
 

@@ -3,6 +3,7 @@
 // Contract shared by the planner, the MPI farm, the store and the reducer.
 
 #include <array>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -19,11 +20,26 @@ struct CampaignError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Stopping a shear run before shear_steps once its answer is known (protocol.adaptive_stop;
+// the rule: engine/farm/stopping_rule.hpp). At every multiple of check_interval steps, once the
+// recorded strain reaches min_strain, mu_b = -sigma_xy / sigma_yy is estimated from the
+// recorded series exactly as the reducer does (mean over the final window_fraction of the
+// series, block-averaged error of the ratio: reduce/steady_value.hpp); the run stops when that
+// window is steady and error / |mu_b| <= target_relative_error.
+struct AdaptiveStop {
+  double target_relative_error = 0.0;  // in (0, 1)
+  double min_strain = 0.0;             // shear strain before which a run never stops, >= 0
+  long check_interval = 0;             // [steps], a positive multiple of record_interval
+  double window_fraction = 0.0;        // in (0, 1]: the reducer's --window-fraction
+  bool operator==(const AdaptiveStop&) const = default;
+};
+
 struct Protocol {
   long relaxation_steps = 0;     // steps of the relaxation at mu_p = 0
-  long shear_steps = 0;          // steps of every shear run
+  long shear_steps = 0;          // steps of every shear run (the most an adaptive run takes)
   long record_interval = 0;      // steps between two recorded observables (shear runs)
   long checkpoint_interval = 0;  // steps between two checkpoints of a running run
+  std::optional<AdaptiveStop> adaptive_stop;  // absent: every shear run takes shear_steps
 };
 
 struct Grid {

@@ -21,6 +21,12 @@ std::string show(const std::string& value) {
 std::string show(const std::array<int, 2>& size) {
   return fmt::format("[{}, {}]", size[0], size[1]);
 }
+std::string show(const std::optional<AdaptiveStop>& stop) {
+  if (!stop) return "none (fixed-length runs)";
+  return fmt::format(
+      "{{target_relative_error: {}, min_strain: {}, check_interval: {}, window_fraction: {}}}",
+      stop->target_relative_error, stop->min_strain, stop->check_interval, stop->window_fraction);
+}
 
 // Collects the first difference of the fixed parameters (a different campaign).
 class FixedParameters {
@@ -91,6 +97,9 @@ CampaignComparison compare_campaigns(const Campaign& stored, const Campaign& req
                 requested.protocol.record_interval);
   fixed.compare("protocol.checkpoint_interval", stored.protocol.checkpoint_interval,
                 requested.protocol.checkpoint_interval);
+  // Where runs stop is part of their results: another rule is another campaign.
+  fixed.compare("protocol.adaptive_stop", stored.protocol.adaptive_stop,
+                requested.protocol.adaptive_stop);
   if (fixed.difference()) {
     return {CampaignRelation::foreign,
             *fixed.difference() + " (only new grid values may be added to a stored campaign)"};

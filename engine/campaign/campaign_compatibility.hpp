@@ -5,8 +5,9 @@
 //              holds the same values (order, comments and layout of the file do not matter);
 //   extension  as `same`, except that some grid lists hold new values: the store's runs keep
 //              their ids (run_identity.hpp) and only the new runs are added;
-//   foreign    anything else (another material, time step, protocol or name, or a grid value
-//              of the store missing from the file): refuse, and say why.
+//   foreign    anything else (another material, time step, protocol -- adaptive stopping
+//              settings included, or their presence -- or name, or a grid value of the store
+//              missing from the file): refuse, and say why.
 // The store keeps the YAML text of its campaign (/campaign/yaml); the store calls
 // compare_with_stored with it before any run starts.
 

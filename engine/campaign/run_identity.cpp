@@ -40,6 +40,16 @@ void add_relaxation(std::string& text, const kernel::Scene& scene, const Protoco
   add(text, "relaxation_steps", protocol.relaxation_steps);
 }
 
+// The adaptive stopping settings decide where a shear run ends. They are added only when set,
+// so that the ids of fixed-length runs are those they always had.
+void add_adaptive_stop(std::string& text, const std::optional<AdaptiveStop>& stop) {
+  if (!stop) return;
+  add(text, "adaptive_target_relative_error", stop->target_relative_error);
+  add(text, "adaptive_min_strain", stop->min_strain);
+  add(text, "adaptive_check_interval", stop->check_interval);
+  add(text, "adaptive_window_fraction", stop->window_fraction);
+}
+
 template <typename T>
 std::string sorted_list(std::vector<T> values) {
   std::sort(values.begin(), values.end());
@@ -83,6 +93,7 @@ std::string shear_identity_text(const kernel::Scene& scene, const kernel::ShearS
   add(text, "friction", shear.friction);
   add(text, "shear_steps", protocol.shear_steps);
   add(text, "record_interval", protocol.record_interval);
+  add_adaptive_stop(text, protocol.adaptive_stop);
   return text;
 }
 
@@ -104,6 +115,7 @@ std::string campaign_identity_text(const Campaign& campaign) {
   add(text, "shear_steps", campaign.protocol.shear_steps);
   add(text, "record_interval", campaign.protocol.record_interval);
   add(text, "checkpoint_interval", campaign.protocol.checkpoint_interval);
+  add_adaptive_stop(text, campaign.protocol.adaptive_stop);
   text += "sizes" + sorted_list(campaign.grid.sizes) + "\n";
   text += "alpha" + sorted_list(campaign.grid.alpha) + "\n";
   text += "shear_rate" + sorted_list(campaign.grid.shear_rate) + "\n";

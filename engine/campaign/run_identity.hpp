@@ -8,7 +8,9 @@
 // or the order of its lists, so the same run has the same id in every campaign that holds it:
 // a campaign extended with new grid values keeps the ids of its old runs. The checkpoint
 // interval is left out on purpose: a run resumed from a checkpoint ends bit-identical to one
-// that ran straight through.
+// that ran straight through. The adaptive stopping settings (protocol.adaptive_stop) enter
+// shear runs' texts, only when they are set: a fixed-length run keeps the id it always had,
+// and runs that stop by another rule have other ids.
 // The first line names the text's version; change it (and only then) if a new input is added.
 
 #include <cstdint>

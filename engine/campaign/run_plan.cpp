@@ -59,6 +59,7 @@ RunPlan plan_runs(const Campaign& campaign) {
         run.steps = protocol.shear_steps;
         run.record_interval = protocol.record_interval;
         run.checkpoint_interval = protocol.checkpoint_interval;
+        run.adaptive_stop = protocol.adaptive_stop;
         run.relaxation_index = relaxation;
         run.id = shear_id(run.scene, run.shear, protocol);
         run.estimated_cost = estimated_core_seconds(run);

@@ -6,6 +6,7 @@
 // and the protocol, so it does not depend on the order of the grid lists in the file.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,8 @@ struct PlannedRun {
   long record_interval = 0;     // also for relaxations: the kernel's blow-up detector checks
                                 // at recording steps (relaxation records are not stored)
   long checkpoint_interval = 0;
+  // Shear runs only: the rule that may end them before `steps` (absent: fixed length).
+  std::optional<AdaptiveStop> adaptive_stop;
   std::size_t relaxation_index = 0;  // shear runs: index (in the plan) of their relaxation
   double estimated_cost = 0.0;       // cost model: expected core-seconds
 };

@@ -98,7 +98,7 @@ void YamlFields::require_keys(const YAML::Node& node, std::string_view key,
     }
   }
   for (const ExpectedKey& k : expected) {
-    if (!seen.contains(std::string(k.name))) {
+    if (!k.optional && !seen.contains(std::string(k.name))) {
       fail(node.Mark(), member(key, k.name), "missing", fmt::format("expected {}", k.description));
     }
   }

@@ -24,6 +24,9 @@ struct WireReport {
   std::int64_t restarts = 0;
   double wall_seconds = 0.0;
   double particle_steps_per_second = 0.0;
+  double stop_strain = 0.0;
+  double stop_mu_b = 0.0;
+  double stop_relative_error = 0.0;
   char failure_reason[store_layout::failure_reason_width] = {};
   char stop_reason[store_layout::stop_reason_width] = {};
   char host[store_layout::host_width] = {};
@@ -101,6 +104,9 @@ void send_report(MPI_Comm communicator, const RunReport& report) {
   wire.restarts = report.provenance.restarts;
   wire.wall_seconds = report.provenance.wall_seconds;
   wire.particle_steps_per_second = report.provenance.particle_steps_per_second;
+  wire.stop_strain = report.record.stop_strain;
+  wire.stop_mu_b = report.record.stop_mu_b;
+  wire.stop_relative_error = report.record.stop_relative_error;
   copy_text(wire.failure_reason, report.record.failure_reason);
   copy_text(wire.stop_reason, report.record.stop_reason);
   copy_text(wire.host, report.provenance.host);
@@ -119,7 +125,10 @@ RunReport receive_report(MPI_Comm communicator, int worker) {
                             .failure_step = wire.failure_step,
                             .failure_reason = text_of(wire.failure_reason),
                             .stop_reason = text_of(wire.stop_reason),
-                            .series_length = wire.series_length};
+                            .series_length = wire.series_length,
+                            .stop_strain = wire.stop_strain,
+                            .stop_mu_b = wire.stop_mu_b,
+                            .stop_relative_error = wire.stop_relative_error};
   report.provenance = ProvenanceRecord{.host = text_of(wire.host),
                                        .rank = wire.rank,
                                        .wall_seconds = wire.wall_seconds,

@@ -66,6 +66,10 @@ ExecutedRun execute_run(const RunPlan& plan, std::size_t run,
     if (shear) result.series.append(observables);
   };
 
+  const std::optional<AdaptiveStop> adaptive = shear ? planned.adaptive_stop : std::nullopt;
+  const auto last_strain = [&] { return result.series.columns[1].back(); };
+  static_assert(store_layout::observables[1] == "strain");
+
   const long first_step = simulation.step();
   // One step per call: a stop request is honoured at the next step. The recorder and the
   // record test use the phase's step count, so this equals advance(steps) bit for bit.
@@ -73,6 +77,16 @@ ExecutedRun execute_run(const RunPlan& plan, std::size_t run,
     simulation.advance(1, planned.record_interval, recorder);
     if (simulation.failure()) break;
     const long step = simulation.step();
+    if (adaptive && is_check_step(*adaptive, step, planned.steps)) {
+      const MuBEstimate estimate = estimate_mu_b(result.series, adaptive->window_fraction);
+      if (has_converged(*adaptive, estimate, last_strain())) {
+        result.converged = true;
+        result.stop_estimate = estimate;
+        spdlog::debug("run {}: converged at step {} (strain {:.4g}): mu_b = {:.5g} +- {:.2g}",
+                      planned.id, step, last_strain(), estimate.mu_b, estimate.error);
+        break;
+      }
+    }
     const bool periodic =
         planned.checkpoint_interval > 0 && step % planned.checkpoint_interval == 0;
     if (step < planned.steps && periodic) {
@@ -93,6 +107,10 @@ ExecutedRun execute_run(const RunPlan& plan, std::size_t run,
   result.steps_this_job = result.steps_done - first_step;
   result.failure = simulation.failure();
   result.outcome = result.failure ? RunOutcome::failed : RunOutcome::completed;
+  if (result.series.size() > 0) result.stop_strain = last_strain();
+  if (adaptive && !result.failure && !result.converged && result.series.size() > 0) {
+    result.stop_estimate = estimate_mu_b(result.series, adaptive->window_fraction);
+  }
   result.state = particle_state(simulation);
   if (!shear && result.outcome == RunOutcome::completed) {
     write_checkpoint(relaxed_state_path(checkpoint_directory, planned.id));

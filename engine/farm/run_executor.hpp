@@ -8,14 +8,21 @@
 // A run resumed from a checkpoint restores every array of the kernel's state and continues
 // bit for bit. Checkpoints are written when the run's step count reaches a multiple of its
 // checkpoint interval, and at once (at the step in progress) when a stop is requested.
+//
+// An adaptive shear run (PlannedRun::adaptive_stop) evaluates the stopping rule
+// (stopping_rule.hpp) on its recorded series right after each check step, before that step's
+// checkpoint: the decision reads nothing but the series, which checkpoints carry, so a resumed
+// run stops at the same step as an uninterrupted one, on any number of ranks.
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 
 #include "engine/campaign/run_plan.hpp"
 #include "engine/farm/run_report.hpp"
+#include "engine/farm/stopping_rule.hpp"
 #include "engine/store/particle_state.hpp"
 #include "engine/store/recorded_series.hpp"
 #include "kernel/failure.hpp"
@@ -36,6 +43,11 @@ struct ExecutedRun {
   double wall_seconds = 0.0;  // over every job that worked on the run
   std::int64_t restarts = 0;
   long steps_this_job = 0;
+  // Adaptive shear runs: whether the rule stopped the run before its planned steps, and the
+  // estimate at the last record (at the stop, or at the end of a run that never converged).
+  bool converged = false;
+  std::optional<MuBEstimate> stop_estimate;
+  double stop_strain = std::numeric_limits<double>::quiet_NaN();  // of the last record (shear)
 };
 
 // Runs plan.runs[run], with its checkpoints in `checkpoint_directory`.

@@ -43,7 +43,12 @@ RunReport perform_run(const Store& store, const RunPlan& plan, std::size_t run,
     record.stop_reason = "failed";
   } else {
     record.status = RunStatus::done;
-    record.stop_reason = "completed";
+    record.stop_reason = executed.converged ? "converged" : "completed";
+  }
+  record.stop_strain = executed.stop_strain;
+  if (executed.stop_estimate) {
+    record.stop_mu_b = executed.stop_estimate->mu_b;
+    record.stop_relative_error = executed.stop_estimate->relative_error;
   }
   report.provenance = ProvenanceRecord{
       .host = mpi::processor_name(),

@@ -53,6 +53,10 @@ RunTable::RunTable(const hdf5::Object& file, bool create, std::size_t rows) {
     stop_reason_ =
         hdf5::create_string_column(runs_, "stop_reason", rows, layout::stop_reason_width);
     series_length_ = hdf5::create_column<std::int64_t>(runs_, "series_length", rows, 0);
+    has_stop_columns_ = true;
+    stop_strain_ = hdf5::create_column<double>(runs_, "stop_strain", rows, NAN);
+    stop_mu_b_ = hdf5::create_column<double>(runs_, "stop_mu_b", rows, NAN);
+    stop_relative_error_ = hdf5::create_column<double>(runs_, "stop_relative_error", rows, NAN);
     host_ = hdf5::create_string_column(provenance_, "host", rows, layout::host_width);
     rank_ = hdf5::create_column<std::int64_t>(provenance_, "rank", rows, -1);
     wall_seconds_ = hdf5::create_column<double>(provenance_, "wall_seconds", rows, 0.0);
@@ -71,6 +75,12 @@ RunTable::RunTable(const hdf5::Object& file, bool create, std::size_t rows) {
   failure_reason_ = Dataset::open(runs_, "failure_reason");
   stop_reason_ = Dataset::open(runs_, "stop_reason");
   series_length_ = Dataset::open(runs_, "series_length");
+  has_stop_columns_ = hdf5::exists(runs_, "stop_relative_error");
+  if (has_stop_columns_) {
+    stop_strain_ = Dataset::open(runs_, "stop_strain");
+    stop_mu_b_ = Dataset::open(runs_, "stop_mu_b");
+    stop_relative_error_ = Dataset::open(runs_, "stop_relative_error");
+  }
   host_ = Dataset::open(provenance_, "host");
   rank_ = Dataset::open(provenance_, "rank");
   wall_seconds_ = Dataset::open(provenance_, "wall_seconds");
@@ -137,6 +147,11 @@ void RunTable::write_record(std::size_t row, const RunRecord& record) const {
   write_text(failure_reason_, row, record.failure_reason);
   write_text(stop_reason_, row, record.stop_reason);
   write_one(series_length_, row, record.series_length);
+  if (has_stop_columns_) {
+    write_one(stop_strain_, row, record.stop_strain);
+    write_one(stop_mu_b_, row, record.stop_mu_b);
+    write_one(stop_relative_error_, row, record.stop_relative_error);
+  }
 }
 
 void RunTable::write_provenance(std::size_t row, const ProvenanceRecord& record) const {
@@ -163,6 +178,11 @@ std::vector<RunRecord> RunTable::records() const {
   const auto failure_reason = failure_reason_.read_strings();
   const auto stop_reason = stop_reason_.read_strings();
   const auto series_length = series_length_.read<std::int64_t>();
+  const std::vector<double> unknown(status.size(), NAN);
+  const auto stop_strain = has_stop_columns_ ? stop_strain_.read<double>() : unknown;
+  const auto stop_mu_b = has_stop_columns_ ? stop_mu_b_.read<double>() : unknown;
+  const auto stop_relative_error =
+      has_stop_columns_ ? stop_relative_error_.read<double>() : unknown;
   std::vector<RunRecord> records(status.size());
   for (std::size_t r = 0; r < records.size(); ++r) {
     records[r] = RunRecord{.status = static_cast<RunStatus>(status[r]),
@@ -170,7 +190,10 @@ std::vector<RunRecord> RunTable::records() const {
                            .failure_step = failure_step[r],
                            .failure_reason = failure_reason[r],
                            .stop_reason = stop_reason[r],
-                           .series_length = series_length[r]};
+                           .series_length = series_length[r],
+                           .stop_strain = stop_strain[r],
+                           .stop_mu_b = stop_mu_b[r],
+                           .stop_relative_error = stop_relative_error[r]};
   }
   return records;
 }

@@ -3,12 +3,13 @@
 // provenance table (/provenance/runs), as columns of the store.
 //
 // The parameter columns are written once, when the store is created. The state columns
-// (status, steps_done, failure_*, stop_reason, series_length) and the provenance row of a run
-// are written only by the master rank (rank 0), which holds the authoritative state of the
+// (status, steps_done, failure_*, stop_reason, series_length, stop_*) and the provenance row of a
+// run are written only by the master rank (rank 0), which holds the authoritative state of the
 // campaign in memory; workers write only the series and particle states of the run they hold
 // (series_table.hpp, state_table.hpp). So no two ranks ever write the same element.
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -27,8 +28,14 @@ struct RunRecord {
   std::int64_t steps_done = 0;     // steps completed (at the last checkpoint while running)
   std::int64_t failure_step = -1;  // step at which it blew up, -1 if it did not
   std::string failure_reason;      // why it failed ("" if it did not)
-  std::string stop_reason;         // "completed" once done
+  std::string stop_reason;         // "completed" (all planned steps), "converged" (adaptive
+                                   // stop before them), "failed"; "" while not ended
   std::int64_t series_length = 0;  // recorded rows written to /results/series (shear runs)
+  // Shear runs once ended: the strain of the last record; adaptive runs also the stopping
+  // rule's mu_b and error / |mu_b| there (engine/farm/stopping_rule.hpp). NaN if not known.
+  double stop_strain = std::numeric_limits<double>::quiet_NaN();
+  double stop_mu_b = std::numeric_limits<double>::quiet_NaN();
+  double stop_relative_error = std::numeric_limits<double>::quiet_NaN();
 };
 
 // How and where a run was computed (not a function of the parameters).
@@ -66,6 +73,9 @@ class RunTable {
   hdf5::Group runs_;
   hdf5::Group provenance_;
   hdf5::Dataset status_, steps_done_, failure_step_, failure_reason_, stop_reason_, series_length_;
+  // Absent from stores written before adaptive stopping existed: then not written, read as NaN.
+  bool has_stop_columns_ = false;
+  hdf5::Dataset stop_strain_, stop_mu_b_, stop_relative_error_;
   hdf5::Dataset host_, rank_, wall_seconds_, speed_, finished_utc_, restarts_;
 };
 

@@ -5,6 +5,7 @@ add_executable(engine_tests
   lock_file_test.cpp
   run_executor_test.cpp
   scheduler_test.cpp
+  stopping_rule_test.cpp
   store_test.cpp
   mpi_test_main.cpp)
 target_link_libraries(engine_tests PRIVATE orowan_engine GTest::gtest)
@@ -17,7 +18,8 @@ set(OROWAN_CAMPAIGN_TESTS
   campaign_rank_counts    # identical /results for 1, 2, 4 ranks; master CPU < 2% of a core
   campaign_kill_resume    # kill -9 of the whole job, twice, then resume: identical results
   campaign_signal_resume  # SIGTERM/SIGINT/SIGUSR1: checkpoint, exit 3, resume: identical
-  campaign_refusals)      # unstable dt + blow-up, store in use, foreign store, extension
+  campaign_refusals       # unstable dt + blow-up, store in use, foreign store, extension
+  campaign_adaptive_stop) # early stops recorded, kill/resume stops at the same step, reducer
 string(REPLACE ";" " " OROWAN_MPIEXEC_FLAG_TEXT "${OROWAN_MPIEXEC_FLAGS}")
 foreach(test ${OROWAN_CAMPAIGN_TESTS})
   add_test(NAME engine_${test}
@@ -25,3 +27,4 @@ foreach(test ${OROWAN_CAMPAIGN_TESTS})
                    ${MPIEXEC_EXECUTABLE} "${OROWAN_MPIEXEC_FLAG_TEXT}" ${OROWAN_H5DIFF})
   set_tests_properties(engine_${test} PROPERTIES LABELS "engine;mpi" TIMEOUT 600)
 endforeach()
+set_tests_properties(engine_campaign_refusals PROPERTIES LABELS "engine;mpi;hard")  # issue 6
