@@ -119,7 +119,11 @@ int show_status(const StatusOptions& options) {
         "{:>5}  {:16}  {:10}  {:>4} {:>4} {:>5} {:>4} {:>8} {:>7}  {:11}  {:>10}/{:<10} {:>6.1f}\n",
         r, ids[r], shear ? "shear" : "relaxation", cells_x[r], rows[r], alpha[r], restitution[r],
         shear ? fmt::format("{:g}", shear_rate[r]) : "-",
-        shear ? fmt::format("{:g}", friction[r]) : "-", status_name(record.status, running),
+        shear ? fmt::format("{:g}", friction[r]) : "-",
+        // An adaptive run that stopped early is done; say why it has fewer steps.
+        record.status == RunStatus::done && record.stop_reason == "converged"
+            ? "converged"
+            : status_name(record.status, running),
         record.steps_done, steps[r], percent);
     if (record.status == RunStatus::failed) {
       fmt::print("       failed{}: {}\n",

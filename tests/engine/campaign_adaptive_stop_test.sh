@@ -94,6 +94,10 @@ for problem in problems:
 sys.exit(1 if problems else 0)
 PY
 
+# `orowan status` tells converged runs from the others (4 shear runs, all stopped early).
+"$OROWAN" status crashed.h5 >status.log || { cat status.log; fail "orowan status"; }
+[[ $(grep -c " converged " status.log) == 4 ]] || { cat status.log; fail "status: converged runs"; }
+
 # Another target on the same store: a foreign campaign.
 sed 's/target_relative_error: 0.05/target_relative_error: 0.02/' "$campaign" >tighter.yaml
 expect_exit 2 tighter.log run_ranks 1 tighter.yaml --store crashed.h5
