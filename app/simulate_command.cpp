@@ -7,12 +7,14 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <vector>
 
 #include "app/commands.hpp"
 #include "engine/hdf5/dataset.hpp"
 #include "engine/hdf5/file.hpp"
+#include "engine/store/recorded_series.hpp"
 #include "kernel/observables.hpp"
 #include "kernel/simulation.hpp"
 #include "reduce/steady_value.hpp"
@@ -32,49 +34,14 @@ struct SimulateOptions {
   std::string output = "simulate.h5";
 };
 
-// Series of every recorded field, in recording order.
-struct RecordedSeries {
-  std::vector<std::pair<const char*, std::vector<double>>> columns;
+// The recorded series, in the store's names and order (engine/store/recorded_series.hpp).
+using engine::RecordedSeries;
 
-  void append(const kernel::Observables& o) {
-    const double values[] = {static_cast<double>(o.step),
-                             o.strain,
-                             o.sigma_xx,
-                             o.sigma_yy,
-                             o.sigma_xy,
-                             o.sigma_yx,
-                             o.coordination,
-                             o.coordination_deficit,
-                             o.kinetic_energy,
-                             o.elastic_energy,
-                             o.wall_force_x,
-                             o.wall_force_y,
-                             o.wall_displacement};
-    static constexpr const char* names[] = {"step",
-                                            "strain",
-                                            "sigma_xx",
-                                            "sigma_yy",
-                                            "sigma_xy",
-                                            "sigma_yx",
-                                            "coordination",
-                                            "coordination_deficit",
-                                            "kinetic_energy",
-                                            "elastic_energy",
-                                            "wall_force_x",
-                                            "wall_force_y",
-                                            "wall_displacement"};
-    if (columns.empty()) {
-      for (const char* name : names) columns.emplace_back(name, std::vector<double>{});
-    }
-    for (std::size_t c = 0; c < columns.size(); ++c) columns[c].second.push_back(values[c]);
-  }
-  const std::vector<double>& operator[](std::string_view name) const {
-    for (const auto& [column, values] : columns) {
-      if (name == column) return values;
-    }
-    throw std::out_of_range(std::string(name));
-  }
-};
+const std::vector<double>& column(const RecordedSeries& series, std::string_view name) {
+  const auto& names = engine::store_layout::observables;
+  const auto found = std::find(names.begin(), names.end(), name);
+  return series.columns[static_cast<std::size_t>(found - names.begin())];
+}
 
 void write_output(const SimulateOptions& options, const kernel::Simulation& simulation,
                   const RecordedSeries& series) {
@@ -91,8 +58,9 @@ void write_output(const SimulateOptions& options, const kernel::Simulation& simu
   hdf5::write_attribute(file, "shear_steps", std::int64_t{options.shear_steps});
   hdf5::write_attribute(file, "record_interval", std::int64_t{options.record_interval});
   const hdf5::Group series_group = hdf5::Group::create(file, "series");
-  for (const auto& [name, values] : series.columns) {
-    hdf5::write_vector<double>(series_group, name, values);
+  for (std::size_t k = 0; k < engine::observable_count; ++k) {
+    hdf5::write_vector<double>(series_group, std::string(engine::store_layout::observables[k]),
+                               series.columns[k]);
   }
   const hdf5::Group final_group = hdf5::Group::create(file, "final");
   const kernel::Particles& p = simulation.particles();
@@ -163,22 +131,22 @@ int simulate(const SimulateOptions& options) {
                                 static_cast<double>(options.relaxation_steps + options.shear_steps);
   spdlog::info("{:.3g} particle-steps in {:.1f} s: {:.3g} particle-steps/s", particle_steps,
                seconds, particle_steps / seconds);
-  if (series.columns.empty() || series["step"].size() < 2) {
+  if (series.size() < 2) {
     spdlog::warn("fewer than 2 records: no steady stress ratio (record_interval {})",
                  options.record_interval);
     return done;
   }
   // mu_b = -sigma_xy / sigma_yy over the final fraction of the series.
-  std::vector<double> minus_shear_stress = series["sigma_xy"];
+  std::vector<double> minus_shear_stress = column(series, "sigma_xy");
   for (double& value : minus_shear_stress) value = -value;
   const reduce::SteadyValue stress_ratio =
-      reduce::steady_ratio(minus_shear_stress, series["sigma_yy"], options.steady_fraction);
+      reduce::steady_ratio(minus_shear_stress, column(series, "sigma_yy"), options.steady_fraction);
   const reduce::SteadyValue normal_stress =
-      reduce::steady_value(series["sigma_yy"], options.steady_fraction);
+      reduce::steady_value(column(series, "sigma_yy"), options.steady_fraction);
   fmt::print("stress ratio mu_b = {:.5g} +- {:.2g}{} (final {:.0f}% of {} records)\n",
              stress_ratio.mean, stress_ratio.error,
              stress_ratio.reliable ? "" : " (series too short for a reliable error)",
-             100 * options.steady_fraction, series["step"].size());
+             100 * options.steady_fraction, series.size());
   fmt::print("normal stress sigma_yy = {:.6g} +- {:.2g} Pa\n", normal_stress.mean,
              normal_stress.error);
   fmt::print("time series written to {}\n", options.output);
