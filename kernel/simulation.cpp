@@ -108,7 +108,7 @@ void Simulation::step_once(bool record) {
   if (energy_meter_) {
     compute_forces(/*update_history=*/true, record);
     energy_meter_->add_work_after_forces(list_, particles_, frictional_ ? &run_history_ : nullptr);
-    apply_final_half_kick(kick);
+    apply_half_kick(particles_, kick);  // as pass 2 of pair_loop.hpp would have
   } else {
     compute_forces(/*update_history=*/true, record, &kick);
   }
@@ -227,17 +227,6 @@ void Simulation::compute_forces(bool update_history, bool record, const HalfKick
   if (wall_.protocol == WallProtocol::relaxation) wall_mean_force_ = wall_.mean_force_x(particles_);
 }
 
-// The final half kick of velocity Verlet, as the pair loop applies it (pass 2 of
-// pair_loop.hpp, the same operations), for the steps where it must come after the energy
-// balance has read the half-step velocities.
-void Simulation::apply_final_half_kick(const HalfKick& kick) {
-  for (std::size_t i = kick.begin; i < kick.end; ++i) {
-    particles_.vx[i] += kick.velocity_factor * particles_.fx[i];
-    particles_.vy[i] += kick.velocity_factor * particles_.fy[i];
-    if (kick.spins) particles_.omega[i] += kick.spin_factor * particles_.torque[i];
-  }
-}
-
 void Simulation::enable_energy_balance(bool enabled) {
   if (!enabled) {
     energy_meter_.reset();
@@ -261,11 +250,7 @@ void Simulation::start_energy_balance() {
   Particles evaluated = particles_;
   const HalfKick kick =
       half_kick_of(evaluated, scene_.time_step, inverse_mass_, inverse_inertia_, frictional_);
-  for (std::size_t i = kick.begin; i < kick.end; ++i) {
-    evaluated.vx[i] -= kick.velocity_factor * evaluated.fx[i];
-    evaluated.vy[i] -= kick.velocity_factor * evaluated.fy[i];
-    if (kick.spins) evaluated.omega[i] -= kick.spin_factor * evaluated.torque[i];
-  }
+  apply_half_kick(evaluated, kick, /*direction=*/-1.0);
   if (wall_.protocol == WallProtocol::relaxation) {
     const double wall_velocity =
         wall_.velocity - 0.5 * scene_.time_step * inverse_mass_ * wall_mean_force_;

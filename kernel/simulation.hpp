@@ -86,7 +86,6 @@ class Simulation {
   void compute_forces(bool update_history, bool record, const HalfKick* kick = nullptr);
   ContactConstants contact_constants() const;
   void start_energy_balance();
-  void apply_final_half_kick(const HalfKick& kick);
   void finish_observables();
   void check_health_at_record();
 

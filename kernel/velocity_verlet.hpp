@@ -29,6 +29,20 @@ inline HalfKick half_kick_of(const Particles& p, double time_step, double invers
           0.5 * time_step * inverse_inertia, spins};
 }
 
+// The half kick alone, v += direction (dt/2) F/m (and the spins'), direction +1 or -1 (-1 undoes
+// a kick exactly: negation is exact in IEEE arithmetic). Production steps fuse the final kick
+// into the pair loop's force sums; this is for the steps that need it separately (the energy
+// balance reads the half-step velocities first).
+inline void apply_half_kick(Particles& p, const HalfKick& kick, double direction = 1.0) {
+  const double velocity_factor = direction * kick.velocity_factor;
+  const double spin_factor = direction * kick.spin_factor;
+  for (std::size_t i = kick.begin; i < kick.end; ++i) {
+    p.vx[i] += velocity_factor * p.fx[i];
+    p.vy[i] += velocity_factor * p.fy[i];
+    if (kick.spins) p.omega[i] += spin_factor * p.torque[i];
+  }
+}
+
 // Half kick and drift (and the spins' half kick if kick.spins); returns the largest squared
 // displacement since the neighbour list was built [m^2] (the rebuild criterion, computed while
 // the positions are in registers).

@@ -18,6 +18,7 @@
 namespace orowan::engine {
 namespace {
 
+using testing::error_of;
 using testing::join;
 using testing::parse;
 using testing::valid_lines;
@@ -36,16 +37,6 @@ std::vector<std::string> adaptive_lines(const std::vector<std::string>& values =
   };
   lines.insert(lines.begin() + 13, block.begin(), block.end());
   return lines;
-}
-
-std::string error_of(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const CampaignError& error) {
-    return error.what();
-  }
-  ADD_FAILURE() << "no CampaignError for:\n" << text;
-  return "";
 }
 
 // Line `line` (1-based) of the adaptive campaign replaced; the error must start at `token`.

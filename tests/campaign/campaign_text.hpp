@@ -2,6 +2,8 @@
 // A small valid campaign as text, line by line, so that a test can break one line and know
 // where the error must point.
 
+#include <gtest/gtest.h>
+
 #include <string>
 #include <vector>
 
@@ -50,6 +52,17 @@ inline std::string with_line(int line, const std::string& replacement) {
 
 inline Campaign parse(const std::string& text) {
   return parse_campaign(text, test_file);
+}
+
+// The error message of `text`, which must fail to parse (a test failure if it does not).
+inline std::string error_of(const std::string& text) {
+  try {
+    parse(text);
+  } catch (const CampaignError& error) {
+    return error.what();
+  }
+  ADD_FAILURE() << "no CampaignError for:\n" << text;
+  return "";
 }
 
 }  // namespace orowan::engine::testing

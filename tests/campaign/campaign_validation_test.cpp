@@ -12,20 +12,10 @@
 namespace orowan::engine {
 namespace {
 
+using testing::error_of;
 using testing::parse;
 using testing::valid_lines;
 using testing::with_line;
-
-// The error of `text`, which must fail.
-std::string error_of(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const CampaignError& error) {
-    return error.what();
-  }
-  ADD_FAILURE() << "no CampaignError for:\n" << text;
-  return "";
-}
 
 // Replaces line `line` by `replacement` and expects an error located at the first occurrence
 // of `token` in that line, naming `key` and containing `expected`.
