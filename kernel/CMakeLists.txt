@@ -1,6 +1,7 @@
 # The serial DEM kernel: a library the engine, the tests and the benchmarks link.
 add_library(orowan_kernel
   bicrystal.cpp
+  dislocation_core.cpp
   energy_balance.cpp
   neighbor_list.cpp
   scene.cpp

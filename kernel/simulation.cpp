@@ -26,6 +26,8 @@ Simulation::Simulation(const Scene& scene, Particles particles, const Box& box)
   list_.skin = scene_.skin_fraction * scene_.material.diameter;
   list_.cutoff = scene_.material.diameter + list_.skin;
   health_limits_.min_coordination = 0.0;
+  dislocation_finder_.link_distance =
+      core_link_distance_over_b * (1.0 - scene_.shape.alpha) * scene_.material.diameter;
 }
 
 void Simulation::start_frozen(double friction) {
@@ -69,6 +71,7 @@ void Simulation::start(WallProtocol protocol, double friction, double shear_rate
   rebuild_neighbor_list();
   if (frictional_) run_history_.resize_for(list_);  // zero: no contact has history yet
   history_current_ = false;
+  core_tracker_ = CoreTracker{};
   compute_forces(/*update_history=*/false, /*record=*/true);
   finish_observables();
   if (energy_meter_) start_energy_balance();
@@ -78,6 +81,10 @@ void Simulation::advance(long steps, long record_interval, const Recorder& recor
   for (long s = 0; s < steps && !failure_; ++s) {
     const bool record = record_interval > 0 && (step_ + 1) % record_interval == 0;
     step_once(record);
+    // Outside recording steps only the core is sampled, on its own schedule (step count only,
+    // so a resumed run samples the same steps).
+    const long interval = core_sampling_interval();
+    if (!record && !failure_ && interval > 0 && step_ % interval == 0) sample_core();
     if (record && !failure_ && recorder) recorder(observables_);
   }
 }
@@ -280,6 +287,7 @@ const TangentialHistory& Simulation::tangential_history() const {
 void Simulation::finish_observables() {
   const double mass = 1.0 / inverse_mass_;
   const double inertia = 1.0 / inverse_inertia_;
+  sample_core();
   double mvxx = 0.0, mvyy = 0.0, mvxy = 0.0, spin2 = 0.0;
   for (std::size_t i = particles_.mobile_begin; i < particles_.mobile_end; ++i) {
     mvxx += particles_.vx[i] * particles_.vx[i];
@@ -307,12 +315,31 @@ void Simulation::finish_observables() {
   o.sigma_yx = (mvxy + sums_.virial_yx) / volume;
   o.coordination = mobile > 0.0 ? sums_.mobile_contacts / mobile : 0.0;
   o.coordination_deficit = 6.0 * mobile - sums_.mobile_contacts;
-  o.kinetic_energy = 0.5 * (mvxx + mvyy) + 0.5 * inertia * spin2;
+  o.rotational_kinetic_energy = 0.5 * inertia * spin2;
+  o.kinetic_energy = 0.5 * (mvxx + mvyy) + o.rotational_kinetic_energy;
   o.elastic_energy = sums_.elastic_energy;
   o.wall_force_x = wall_fx;
   o.wall_force_y = wall_fy;
   o.wall_displacement = wall_.displacement;
   o.max_overlap = sums_.max_overlap;
+  o.dislocation_count = core_.dislocation_count;
+  o.core_size = core_.core_size;
+  o.core_x = core_.core_size > 0 ? core_tracker_.unwrapped_x : std::nan("");
+  o.core_y = core_.core_size > 0 ? core_.core_y : std::nan("");
+}
+
+long Simulation::core_sampling_interval() const {
+  if (wall_.protocol != WallProtocol::shear || shear_rate_ <= 0.0) return 0;
+  // L/8 at v_d = L shear_rate H / b takes b / (8 shear_rate H).
+  const double b = (1.0 - scene_.shape.alpha) * scene_.material.diameter;
+  const double steps = b / (8.0 * shear_rate_ * box_.height * scene_.time_step);
+  return std::max(1L, static_cast<long>(std::floor(steps)));
+}
+
+void Simulation::sample_core() {
+  count_contacts(contact_scratch_);
+  core_ = dislocation_finder_.find(particles_, box_, list_, contact_scratch_);
+  if (core_.core_size > 0) core_tracker_.follow(core_.core_x, box_.length);
 }
 
 void Simulation::check_health_at_record() {
@@ -331,7 +358,13 @@ void Simulation::check_health_at_record() {
 }
 
 std::vector<int> Simulation::contact_numbers() const {
-  std::vector<int> count(particles_.size(), 0);
+  std::vector<int> count;
+  count_contacts(count);
+  return count;
+}
+
+void Simulation::count_contacts(std::vector<int>& count) const {
+  count.assign(particles_.size(), 0);
   const double d2 = scene_.material.diameter * scene_.material.diameter;
   for (std::size_t p = 0; p < list_.size(); ++p) {
     const std::int32_t i = list_.first[p], j = list_.second[p];
@@ -342,7 +375,6 @@ std::vector<int> Simulation::contact_numbers() const {
       ++count[j];
     }
   }
-  return count;
 }
 
 Checkpoint Simulation::checkpoint() const {
@@ -365,7 +397,10 @@ Checkpoint Simulation::checkpoint() const {
       {"history_y", tangential_history().y},
       {"wall_start_x", wall_.start_x},
       {"wall_image_shift", wall_.image_shift},
-      {"scalars", {wall_.velocity, wall_.displacement, wall_mean_force_, shear_rate_, friction_}}};
+      {"scalars", {wall_.velocity, wall_.displacement, wall_mean_force_, shear_rate_, friction_}},
+      {"core_tracker",
+       {core_tracker_.has_previous ? 1.0 : 0.0, core_tracker_.previous_wrapped_x,
+        core_tracker_.unwrapped_x}}};
   const auto to64 = [](const std::vector<std::int32_t>& v) {
     return std::vector<std::int64_t>(v.begin(), v.end());
   };
@@ -426,6 +461,10 @@ void Simulation::restore(const Checkpoint& c) {
   wall_mean_force_ = scalars.at(2);
   shear_rate_ = scalars.at(3);
   friction_ = scalars.at(4);
+  const std::vector<double>& tracker = real("core_tracker");
+  core_tracker_ = CoreTracker{.has_previous = tracker.at(0) != 0.0,
+                              .previous_wrapped_x = tracker.at(1),
+                              .unwrapped_x = tracker.at(2)};
   const std::vector<std::int64_t>& state = integer("state");
   step_ = state.at(0);
   wall_.protocol = static_cast<WallProtocol>(state.at(1));

@@ -12,6 +12,7 @@
 
 #include "box.hpp"
 #include "checkpoint.hpp"
+#include "dislocation_core.hpp"
 #include "energy_balance.hpp"
 #include "failure.hpp"
 #include "hertz_mindlin_tsuji.hpp"
@@ -74,6 +75,11 @@ class Simulation {
 
   // Touching neighbours of every particle (walls included), e.g. to picture the dislocation.
   std::vector<int> contact_numbers() const;
+  // Steps between two samples of the dislocation core outside recording steps: the core,
+  // gliding at the Orowan velocity v_d = L v_w / b, moves at most L/8 between samples, so the
+  // tracker unwraps it without aliasing even at 4 v_d (0 outside shear: records only).
+  long core_sampling_interval() const;
+  DislocationFinder& dislocation_finder() { return dislocation_finder_; }
 
   Checkpoint checkpoint() const;
   void restore(const Checkpoint& checkpoint);
@@ -87,6 +93,8 @@ class Simulation {
   ContactConstants contact_constants() const;
   void start_energy_balance();
   void finish_observables();
+  void sample_core();
+  void count_contacts(std::vector<int>& count) const;
   void check_health_at_record();
 
   Scene scene_;
@@ -114,6 +122,10 @@ class Simulation {
   std::optional<Failure> failure_;
   HealthLimits health_limits_;
   std::optional<EnergyBalanceMeter> energy_meter_;  // set while the energy balance is on
+  DislocationFinder dislocation_finder_;
+  CoreTracker core_tracker_;
+  CoreSample core_;                   // the latest sample of the core
+  std::vector<int> contact_scratch_;  // contact numbers of the latest core sample
 };
 
 }  // namespace orowan::kernel

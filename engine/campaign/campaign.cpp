@@ -78,11 +78,16 @@ const std::vector<ExpectedKey> top_keys = {
     {"name", "the campaign's name (letters, digits, '_', '-', '.')"},
     {"store", "the path of the HDF5 store, relative to the working directory"},
     {"material", "a map: density, diameter, youngs_modulus, poisson_ratio"},
-    {"time_step", "the time step dt [s]"},
+    {"time_step", "the time step dt [s], or a map: max, policy (fixed or stable), safety"},
     {"protocol",
      "a map: relaxation_steps, shear_steps, record_interval, checkpoint_interval and, "
      "optionally, adaptive_stop"},
-    {"grid", "a map: sizes, alpha, shear_rate, friction, restitution"},
+    {"grid", "a map: sizes, alpha, shear_rate, friction, restitution (or a list of such maps)"},
+};
+const std::vector<ExpectedKey> time_step_keys = {
+    {"max", "the largest time step of any run [s]"},
+    {"policy", "fixed (every run at max) or stable (each run below its stability bounds)"},
+    {"safety", "stable: the fraction of each stability bound a run may take, in (0, 1]", true},
 };
 const std::vector<ExpectedKey> material_keys = {
     {"density", "rho [kg/m^3], > 0"},
@@ -194,11 +199,12 @@ Protocol read_protocol(const YamlFields& fields, const YAML::Node& node) {
   return protocol;
 }
 
-std::vector<std::array<int, 2>> read_sizes(const YamlFields& fields, const YAML::Node& node) {
-  fields.require_list(node, "grid.sizes", "[N_x, N_y] pairs");
+std::vector<std::array<int, 2>> read_sizes(const YamlFields& fields, const YAML::Node& node,
+                                           const std::string& sizes_key) {
+  fields.require_list(node, sizes_key, "[N_x, N_y] pairs");
   std::vector<std::array<int, 2>> sizes;
   for (std::size_t i = 0; i < node.size(); ++i) {
-    const std::string key = YamlFields::element("grid.sizes", i);
+    const std::string key = YamlFields::element(sizes_key, i);
     const YAML::Node& pair = node[i];
     if (!pair.IsSequence() || pair.size() != 2) {
       fields.fail(pair, key, "expected [N_x, N_y]: columns and (even) mobile rows");
@@ -216,7 +222,7 @@ std::vector<std::array<int, 2>> read_sizes(const YamlFields& fields, const YAML:
       if (sizes[j] == size) {
         fields.fail(pair, key,
                     fmt::format("repeats {}; each value may appear once",
-                                YamlFields::element("grid.sizes", j)));
+                                YamlFields::element(sizes_key, j)));
       }
     }
     sizes.push_back(size);
@@ -224,32 +230,74 @@ std::vector<std::array<int, 2>> read_sizes(const YamlFields& fields, const YAML:
   return sizes;
 }
 
-Grid read_grid(const YamlFields& fields, const YAML::Node& node) {
-  fields.require_keys(node, "grid", grid_keys);
+Grid read_grid(const YamlFields& fields, const YAML::Node& node, const std::string& key) {
+  fields.require_keys(node, key, grid_keys);
   Grid grid;
-  grid.sizes = read_sizes(fields, node["sizes"]);
+  grid.sizes = read_sizes(fields, node["sizes"], key + ".sizes");
   grid.alpha =
-      fields.number_list(node["alpha"], "grid.alpha",
+      fields.number_list(node["alpha"], key + ".alpha",
                          scene_check<double>([](auto& s, double v) { s.shape.alpha = v; }));
   grid.shear_rate =
-      fields.number_list(node["shear_rate"], "grid.shear_rate",
+      fields.number_list(node["shear_rate"], key + ".shear_rate",
                          shear_check([](kernel::ShearSettings& s, double v) { s.shear_rate = v; }));
   grid.friction =
-      fields.number_list(node["friction"], "grid.friction",
+      fields.number_list(node["friction"], key + ".friction",
                          shear_check([](kernel::ShearSettings& s, double v) { s.friction = v; }));
   grid.restitution =
-      fields.number_list(node["restitution"], "grid.restitution",
+      fields.number_list(node["restitution"], key + ".restitution",
                          scene_check<double>([](auto& s, double v) { s.restitution = v; }));
   return grid;
+}
+
+// `grid:` one map, or a list of maps (grid[0], grid[1], ...) whose products are joined.
+std::vector<Grid> read_grids(const YamlFields& fields, const YAML::Node& node) {
+  if (!node.IsSequence()) return {read_grid(fields, node, "grid")};
+  fields.require_list(node, "grid", "grid maps (sizes, alpha, shear_rate, friction, restitution)");
+  std::vector<Grid> grids;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    grids.push_back(read_grid(fields, node[i], YamlFields::element("grid", i)));
+  }
+  return grids;
+}
+
+TimeStep read_time_step(const YamlFields& fields, const YAML::Node& node) {
+  const RangeCheck<double> positive_time_step =
+      scene_check<double>([](auto& s, double v) { s.time_step = v; });
+  TimeStep time_step;
+  if (!node.IsMap()) {
+    time_step.max = fields.number(node, "time_step", positive_time_step);
+    return time_step;
+  }
+  fields.require_keys(node, "time_step", time_step_keys);
+  time_step.max = fields.number(node["max"], "time_step.max", positive_time_step);
+  const std::string policy = fields.text(
+      node["policy"], "time_step.policy", [](const std::string& value) -> std::optional<std::string> {
+        if (value == "fixed" || value == "stable") return std::nullopt;
+        return "must be fixed or stable";
+      });
+  time_step.policy = policy == "stable" ? TimeStepPolicy::stable : TimeStepPolicy::fixed;
+  if (node["safety"]) {
+    time_step.safety =
+        fields.number(node["safety"], "time_step.safety", within(0.0, 1.0, /*high_included=*/true));
+  }
+  return time_step;
+}
+
+std::vector<double> all_alpha(const Campaign& campaign) {
+  std::vector<double> alpha;
+  for (const Grid& grid : campaign.grids) alpha.insert(alpha.end(), grid.alpha.begin(), grid.alpha.end());
+  return alpha;
 }
 
 // The bound falls with alpha (stiffer contacts), so the largest alpha of the grid decides.
 void check_time_step_bound(const YamlFields& fields, const YAML::Node& node,
                            const Campaign& campaign) {
-  const double largest_alpha =
-      *std::max_element(campaign.grid.alpha.begin(), campaign.grid.alpha.end());
+  // The stable policy keeps every run below this bound by construction.
+  if (campaign.time_step.policy == TimeStepPolicy::stable) return;
+  const std::vector<double> alpha = all_alpha(campaign);
+  const double largest_alpha = *std::max_element(alpha.begin(), alpha.end());
   const double bound = kernel::max_stable_time_step(campaign.material, largest_alpha);
-  if (campaign.time_step > bound) {
+  if (campaign.time_step.max > bound) {
     fields.fail(node, "time_step",
                 fmt::format("must be <= {:.4g} s, the stability bound at the grid's largest "
                             "alpha {} (Hertz contact time / 5, kernel/stability.hpp)",
@@ -260,19 +308,23 @@ void check_time_step_bound(const YamlFields& fields, const YAML::Node& node,
 // Safety net: every relaxation scene of the grid passes the kernel's whole validation.
 void check_scenes(const YamlFields& fields, const YAML::Node& node, const Campaign& campaign,
                   bool allow_unstable_time_step) {
-  for (const auto& size : campaign.grid.sizes) {
-    for (const double alpha : campaign.grid.alpha) {
-      for (const double restitution : campaign.grid.restitution) {
-        kernel::Scene scene;
-        scene.material = campaign.material;
-        scene.shape = {size[0], size[1], alpha};
-        scene.restitution = restitution;
-        scene.time_step = campaign.time_step;
-        if (const auto expected =
-                kernel_expectation([&] { kernel::validate(scene, allow_unstable_time_step); })) {
-          fields.fail(node, "grid",
-                      fmt::format("the scene N_x = {}, N_y = {}, alpha = {}, e = {}: {}", size[0],
-                                  size[1], alpha, restitution, *expected));
+  for (const Grid& grid : campaign.grids) {
+    for (const auto& size : grid.sizes) {
+      for (const double alpha : grid.alpha) {
+        for (const double restitution : grid.restitution) {
+          kernel::Scene scene;
+          scene.material = campaign.material;
+          scene.shape = {size[0], size[1], alpha};
+          scene.restitution = restitution;
+          scene.time_step = campaign.time_step.max;
+          const bool skip_bound = allow_unstable_time_step ||
+                                  campaign.time_step.policy == TimeStepPolicy::stable;
+          if (const auto expected =
+                  kernel_expectation([&] { kernel::validate(scene, skip_bound); })) {
+            fields.fail(node, "grid",
+                        fmt::format("the scene N_x = {}, N_y = {}, alpha = {}, e = {}: {}",
+                                    size[0], size[1], alpha, restitution, *expected));
+          }
         }
       }
     }
@@ -298,11 +350,9 @@ Campaign parse_campaign(const std::string& yaml_text, const std::string& source_
   campaign.name = fields.text(root["name"], "name", check_name);
   campaign.store = fields.text(root["store"], "store");
   campaign.material = read_material(fields, root["material"]);
-  campaign.time_step =
-      fields.number(root["time_step"], "time_step",
-                    scene_check<double>([](auto& s, double v) { s.time_step = v; }));
+  campaign.time_step = read_time_step(fields, root["time_step"]);
   campaign.protocol = read_protocol(fields, root["protocol"]);
-  campaign.grid = read_grid(fields, root["grid"]);
+  campaign.grids = read_grids(fields, root["grid"]);
   if (!allow_unstable_time_step) check_time_step_bound(fields, root["time_step"], campaign);
   check_scenes(fields, root["grid"], campaign, allow_unstable_time_step);
   return campaign;

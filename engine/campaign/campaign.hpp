@@ -40,14 +40,32 @@ struct Protocol {
   long record_interval = 0;      // steps between two recorded observables (shear runs)
   long checkpoint_interval = 0;  // steps between two checkpoints of a running run
   std::optional<AdaptiveStop> adaptive_stop;  // absent: every shear run takes shear_steps
+  bool operator==(const Protocol&) const = default;
 };
 
+// One product of parameter lists. A campaign holds one grid (`grid:` a map) or several
+// (`grid:` a list of maps): its runs are the union of their products, each run once.
 struct Grid {
   std::vector<std::array<int, 2>> sizes;  // [N_x, N_y]
   std::vector<double> alpha;
   std::vector<double> shear_rate;   // [1/s]
   std::vector<double> friction;     // mu_p
   std::vector<double> restitution;  // nominal e
+  bool operator==(const Grid&) const = default;
+};
+
+// How each run's time step is chosen (engine/campaign/run_timing.hpp).
+//   fixed:  every run at dt = max (the study's protocol, `time_step: 8.9e-6`);
+//   stable: each run at dt <= min(max, safety x dt_bound(alpha), and for mu_p > 0
+//           safety x dt_spin(alpha, e)) (kernel/stability.hpp), its step counts scaled so that
+//           it covers the same simulated time and records at the same times and strains.
+enum class TimeStepPolicy { fixed, stable };
+
+struct TimeStep {
+  double max = 8.9e-6;  // [s]
+  TimeStepPolicy policy = TimeStepPolicy::fixed;
+  double safety = 0.9;  // stable only, in (0, 1]
+  bool operator==(const TimeStep&) const = default;
 };
 
 struct Campaign {
@@ -56,9 +74,9 @@ struct Campaign {
   std::string source_path;  // file it was read from
   std::string source_text;  // the YAML text as read (stored verbatim in the store)
   kernel::Material material;
-  double time_step = 8.9e-6;  // [s]
+  TimeStep time_step;
   Protocol protocol;
-  Grid grid;
+  std::vector<Grid> grids;  // at least one
 };
 
 // Reads and validates; throws CampaignError on the first problem found.

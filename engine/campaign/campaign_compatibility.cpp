@@ -21,6 +21,10 @@ std::string show(const std::string& value) {
 std::string show(const std::array<int, 2>& size) {
   return fmt::format("[{}, {}]", size[0], size[1]);
 }
+std::string show(const TimeStep& time_step) {
+  if (time_step.policy == TimeStepPolicy::fixed) return fmt::format("{}", time_step.max);
+  return fmt::format("{{max: {}, policy: stable, safety: {}}}", time_step.max, time_step.safety);
+}
 std::string show(const std::optional<AdaptiveStop>& stop) {
   if (!stop) return "none (fixed-length runs)";
   return fmt::format(
@@ -105,13 +109,27 @@ CampaignComparison compare_campaigns(const Campaign& stored, const Campaign& req
             *fixed.difference() + " (only new grid values may be added to a stored campaign)"};
   }
 
-  const std::vector<std::pair<const char*, ListChange>> lists = {
-      {"grid.sizes", compare_list(stored.grid.sizes, requested.grid.sizes)},
-      {"grid.alpha", compare_list(stored.grid.alpha, requested.grid.alpha)},
-      {"grid.shear_rate", compare_list(stored.grid.shear_rate, requested.grid.shear_rate)},
-      {"grid.friction", compare_list(stored.grid.friction, requested.grid.friction)},
-      {"grid.restitution", compare_list(stored.grid.restitution, requested.grid.restitution)},
-  };
+  if (requested.grids.size() < stored.grids.size()) {
+    return {CampaignRelation::foreign,
+            fmt::format("grid: the store holds {} grids, the file {} (a stored campaign may only "
+                        "gain grid values or grids)",
+                        stored.grids.size(), requested.grids.size())};
+  }
+  const bool one_grid = stored.grids.size() == 1 && requested.grids.size() == 1;
+  std::vector<std::pair<std::string, ListChange>> lists;
+  for (std::size_t g = 0; g < stored.grids.size(); ++g) {
+    const Grid& a = stored.grids[g];
+    const Grid& b = requested.grids[g];
+    const std::string key = one_grid ? "grid" : fmt::format("grid[{}]", g);
+    lists.emplace_back(key + ".sizes", compare_list(a.sizes, b.sizes));
+    lists.emplace_back(key + ".alpha", compare_list(a.alpha, b.alpha));
+    lists.emplace_back(key + ".shear_rate", compare_list(a.shear_rate, b.shear_rate));
+    lists.emplace_back(key + ".friction", compare_list(a.friction, b.friction));
+    lists.emplace_back(key + ".restitution", compare_list(a.restitution, b.restitution));
+  }
+  for (std::size_t g = stored.grids.size(); g < requested.grids.size(); ++g) {
+    lists.emplace_back(fmt::format("grid[{}]", g), ListChange{.missing = "", .added = "a new grid"});
+  }
   std::string added;
   for (const auto& [key, change] : lists) {
     if (!change.missing.empty()) {

@@ -110,17 +110,26 @@ std::string campaign_identity_text(const Campaign& campaign) {
   std::string text = "orowan-campaign 1\n";
   text += fmt::format("name {}\n", campaign.name);
   add_material(text, campaign.material);
-  add(text, "time_step", campaign.time_step);
+  // A fixed time step is written as it always was, so those campaigns keep their hashes.
+  add(text, "time_step", campaign.time_step.max);
+  if (campaign.time_step.policy == TimeStepPolicy::stable) {
+    text += "time_step_policy stable\n";
+    add(text, "time_step_safety", campaign.time_step.safety);
+  }
   add(text, "relaxation_steps", campaign.protocol.relaxation_steps);
   add(text, "shear_steps", campaign.protocol.shear_steps);
   add(text, "record_interval", campaign.protocol.record_interval);
   add(text, "checkpoint_interval", campaign.protocol.checkpoint_interval);
   add_adaptive_stop(text, campaign.protocol.adaptive_stop);
-  text += "sizes" + sorted_list(campaign.grid.sizes) + "\n";
-  text += "alpha" + sorted_list(campaign.grid.alpha) + "\n";
-  text += "shear_rate" + sorted_list(campaign.grid.shear_rate) + "\n";
-  text += "friction" + sorted_list(campaign.grid.friction) + "\n";
-  text += "restitution" + sorted_list(campaign.grid.restitution) + "\n";
+  for (std::size_t g = 0; g < campaign.grids.size(); ++g) {
+    const Grid& grid = campaign.grids[g];
+    if (g > 0) text += fmt::format("grid {}\n", g);  // one grid hashes as it always did
+    text += "sizes" + sorted_list(grid.sizes) + "\n";
+    text += "alpha" + sorted_list(grid.alpha) + "\n";
+    text += "shear_rate" + sorted_list(grid.shear_rate) + "\n";
+    text += "friction" + sorted_list(grid.friction) + "\n";
+    text += "restitution" + sorted_list(grid.restitution) + "\n";
+  }
   return text;
 }
 

@@ -3,24 +3,33 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <tuple>
+
+#include "engine/campaign/run_plan.hpp"
 
 #include "kernel/stability.hpp"
 
 namespace orowan::engine {
 
 std::vector<SpinUnstableGroup> spin_unstable_groups(const Campaign& campaign) {
-  const Grid& grid = campaign.grid;
-  const auto frictional = static_cast<std::size_t>(std::count_if(
-      grid.friction.begin(), grid.friction.end(), [](double mu) { return mu > 0.0; }));
   std::vector<SpinUnstableGroup> groups;
-  if (frictional == 0) return groups;
-  const std::size_t runs_per_group = frictional * grid.sizes.size() * grid.shear_rate.size();
-  for (const double alpha : grid.alpha) {
-    for (const double restitution : grid.restitution) {
-      const double bound = kernel::max_stable_spin_time_step(campaign.material, alpha, restitution);
-      if (campaign.time_step > bound) groups.push_back({alpha, restitution, bound, runs_per_group});
+  for (const PlannedRun& run : plan_runs(campaign).runs) {
+    if (run.kind != RunKind::shear || run.shear.friction <= 0.0) continue;
+    const double alpha = run.scene.shape.alpha, restitution = run.scene.restitution;
+    const double bound = kernel::max_stable_spin_time_step(campaign.material, alpha, restitution);
+    if (run.scene.time_step <= bound) continue;
+    const auto group = std::find_if(groups.begin(), groups.end(), [&](const SpinUnstableGroup& g) {
+      return g.alpha == alpha && g.restitution == restitution;
+    });
+    if (group != groups.end()) {
+      ++group->shear_runs;
+    } else {
+      groups.push_back({alpha, restitution, bound, 1});
     }
   }
+  std::sort(groups.begin(), groups.end(), [](const auto& a, const auto& b) {
+    return std::tie(a.alpha, a.restitution) < std::tie(b.alpha, b.restitution);
+  });
   return groups;
 }
 
@@ -38,8 +47,9 @@ std::string describe_spin_instability(const Campaign& campaign) {
       "{} frictional shear runs have time_step {:.3g} s above the spin stability bound of their "
       "stick contacts (kernel/stability.hpp): {}; they run (the Coulomb cap keeps them from "
       "blowing up) but their contacts slide where they should stick, biasing mu_b "
-      "(bench/accuracy.md)",
-      runs, campaign.time_step, where);
+      "(bench/accuracy.md); `time_step: {{max: ..., policy: stable}}` gives each run a stable "
+      "step",
+      runs, campaign.time_step.max, where);
 }
 
 }  // namespace orowan::engine

@@ -16,7 +16,7 @@ namespace orowan::engine {
 namespace {
 
 constexpr const char* format_name = "orowan-checkpoint";
-constexpr std::int64_t format_version = 1;
+constexpr std::int64_t format_version = 2;
 
 // Makes `path` (a file or a directory) durable before it is relied upon.
 void sync_to_disk(const std::string& path) {

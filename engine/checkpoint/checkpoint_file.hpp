@@ -12,7 +12,7 @@
 // that opens it afterwards (close-to-open consistency of NFS and parallel file systems), which
 // independent MPI-IO writes into the shared store do not guarantee without a sync.
 //
-// Layout: attributes format = "orowan-checkpoint", format_version = 1, run_id, wall_seconds,
+// Layout: attributes format = "orowan-checkpoint", format_version = 2, run_id, wall_seconds,
 // restarts; /reals/<name> float64 and /integers/<name> int64 (kernel::Checkpoint, stored
 // exactly, so a restored run continues bit for bit); /series/<observable> float64 (the records
 // of a shear run so far).

@@ -16,7 +16,12 @@ std::array<double, observable_count> observable_values(const kernel::Observables
           o.wall_force_x,
           o.wall_force_y,
           o.wall_displacement,
-          o.max_overlap};
+          o.max_overlap,
+          o.rotational_kinetic_energy,
+          o.dislocation_count,
+          o.core_size,
+          o.core_x,
+          o.core_y};
 }
 
 void RecordedSeries::append(const kernel::Observables& observables) {

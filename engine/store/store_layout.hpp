@@ -11,7 +11,7 @@
 namespace orowan::engine::store_layout {
 
 inline constexpr std::string_view format_name = "orowan-store";
-inline constexpr std::int64_t format_version = 1;
+inline constexpr std::int64_t format_version = 2;
 
 inline constexpr const char* campaign_yaml = "/campaign/yaml";
 inline constexpr const char* runs = "/results/runs";
@@ -32,7 +32,7 @@ inline constexpr std::size_t utc_width = 32;
 enum class RunStatus : std::int8_t { pending = 0, running = 1, done = 2, failed = 3 };
 
 // /results/series/<name>: the recorded observables of every shear run (kernel/observables.hpp).
-inline constexpr std::array<std::string_view, 14> observables = {"step",
+inline constexpr std::array<std::string_view, 19> observables = {"step",
                                                                  "strain",
                                                                  "sigma_xx",
                                                                  "sigma_yy",
@@ -45,7 +45,12 @@ inline constexpr std::array<std::string_view, 14> observables = {"step",
                                                                  "wall_force_x",
                                                                  "wall_force_y",
                                                                  "wall_displacement",
-                                                                 "max_overlap"};
+                                                                 "max_overlap",
+                                                                 "rotational_kinetic_energy",
+                                                                 "dislocation_count",
+                                                                 "core_size",
+                                                                 "core_x",
+                                                                 "core_y"};
 
 // /results/relaxed/<name> and /results/final/<name>: per-particle state, float64 (contacts int64).
 inline constexpr std::array<std::string_view, 5> particle_fields = {"x", "y", "vx", "vy", "omega"};

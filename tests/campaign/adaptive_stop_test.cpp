@@ -186,9 +186,9 @@ TEST(AdaptiveStop, ShippedAdaptiveCampaignFitsItsBudget) {
   EXPECT_LT(core_seconds, 7.5 * 60.0);
   // The minimum strain leaves room to stop: reached before a third of the slowest run.
   const double slowest =
-      *std::min_element(campaign.grid.shear_rate.begin(), campaign.grid.shear_rate.end());
+      *std::min_element(campaign.grids[0].shear_rate.begin(), campaign.grids[0].shear_rate.end());
   const double final_strain =
-      slowest * static_cast<double>(campaign.protocol.shear_steps) * campaign.time_step;
+      slowest * static_cast<double>(campaign.protocol.shear_steps) * campaign.time_step.max;
   EXPECT_LT(campaign.protocol.adaptive_stop->min_strain, final_strain / 3.0);
 }
 

@@ -35,12 +35,12 @@ TEST(CampaignValidation, ValidTextParses) {
   EXPECT_EQ(campaign.store, "test.h5");
   EXPECT_EQ(campaign.source_path, "test.yaml");
   EXPECT_DOUBLE_EQ(campaign.material.youngs_modulus, 1.0e6);
-  EXPECT_DOUBLE_EQ(campaign.time_step, 8.9e-6);
+  EXPECT_DOUBLE_EQ(campaign.time_step.max, 8.9e-6);
   EXPECT_EQ(campaign.protocol.shear_steps, 2000);
   EXPECT_EQ(campaign.protocol.checkpoint_interval, 500);
-  ASSERT_EQ(campaign.grid.sizes.size(), 2u);
-  EXPECT_EQ(campaign.grid.sizes[1], (std::array<int, 2>{24, 8}));
-  EXPECT_EQ(campaign.grid.friction, (std::vector<double>{0.0, 0.1}));
+  ASSERT_EQ(campaign.grids[0].sizes.size(), 2u);
+  EXPECT_EQ(campaign.grids[0].sizes[1], (std::array<int, 2>{24, 8}));
+  EXPECT_EQ(campaign.grids[0].friction, (std::vector<double>{0.0, 0.1}));
   EXPECT_EQ(campaign.source_text, testing::join(valid_lines()));
 }
 

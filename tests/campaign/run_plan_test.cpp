@@ -36,13 +36,13 @@ std::set<std::string> ids_of(const RunPlan& plan) {
 TEST(RunPlan, PaperCampaignIsTheIssuesGrid) {
   const Campaign paper = load_campaign(campaign_path("paper.yaml"));
   const std::vector<std::array<int, 2>> sizes = {{100, 40}, {200, 40}, {400, 40}, {100, 80}};
-  EXPECT_EQ(paper.grid.sizes, sizes);
-  EXPECT_EQ(paper.grid.alpha, (std::vector<double>{0.03, 0.05, 0.07, 0.09}));
-  EXPECT_EQ(paper.grid.shear_rate, (std::vector<double>{0.003, 0.005, 0.01, 0.02, 0.03, 0.05, 0.1,
+  EXPECT_EQ(paper.grids[0].sizes, sizes);
+  EXPECT_EQ(paper.grids[0].alpha, (std::vector<double>{0.03, 0.05, 0.07, 0.09}));
+  EXPECT_EQ(paper.grids[0].shear_rate, (std::vector<double>{0.003, 0.005, 0.01, 0.02, 0.03, 0.05, 0.1,
                                                         0.2, 0.3, 0.5, 1, 2, 3}));
-  EXPECT_EQ(paper.grid.friction, (std::vector<double>{0, 1e-4, 1e-3, 1e-2, 0.1, 0.3}));
-  EXPECT_EQ(paper.grid.restitution, (std::vector<double>{0.2, 0.4, 0.6, 0.8}));
-  EXPECT_EQ(paper.time_step, 8.9e-6);
+  EXPECT_EQ(paper.grids[0].friction, (std::vector<double>{0, 1e-4, 1e-3, 1e-2, 0.1, 0.3}));
+  EXPECT_EQ(paper.grids[0].restitution, (std::vector<double>{0.2, 0.4, 0.6, 0.8}));
+  EXPECT_EQ(paper.time_step.max, 8.9e-6);
   EXPECT_EQ(paper.protocol.relaxation_steps, 1000000);
   EXPECT_EQ(paper.protocol.shear_steps, 11235956);
 
@@ -82,7 +82,7 @@ TEST(RunPlan, ShearRunsReferenceTheirRelaxation) {
   }
   EXPECT_EQ(served.size(), plan.relaxation_count);
   for (const auto& [relaxation, count] : served) {
-    EXPECT_EQ(count, campaign.grid.shear_rate.size() * campaign.grid.friction.size());
+    EXPECT_EQ(count, campaign.grids[0].shear_rate.size() * campaign.grids[0].friction.size());
   }
   for (std::size_t r = 0; r < plan.relaxation_count; ++r) {
     EXPECT_EQ(plan.runs[r].relaxation_index, r);
@@ -105,11 +105,11 @@ TEST(RunPlan, ShearRunsAreTheFullProduct) {
                     run.scene.restitution, run.shear.shear_rate, run.shear.friction});
   }
   std::set<Combination> expected;
-  for (const auto& size : campaign.grid.sizes)
-    for (const double alpha : campaign.grid.alpha)
-      for (const double e : campaign.grid.restitution)
-        for (const double rate : campaign.grid.shear_rate)
-          for (const double mu : campaign.grid.friction)
+  for (const auto& size : campaign.grids[0].sizes)
+    for (const double alpha : campaign.grids[0].alpha)
+      for (const double e : campaign.grids[0].restitution)
+        for (const double rate : campaign.grids[0].shear_rate)
+          for (const double mu : campaign.grids[0].friction)
             expected.insert({size[0], size[1], alpha, e, rate, mu});
   EXPECT_EQ(planned, expected);
   EXPECT_EQ(plan.shear_count(), expected.size());

@@ -37,7 +37,7 @@ TEST(ShippedCampaigns, DemoSpansTheDislocationSpeedRange) {
   const Campaign demo = shipped("demo.yaml");
   const RunPlan plan = plan_runs(demo);
   // For every alpha, the ratio v_d / v_s reaches from about 0.01 to about 1 or beyond.
-  for (const double alpha : demo.grid.alpha) {
+  for (const double alpha : demo.grids[0].alpha) {
     double slowest = 1e300, fastest = 0.0;
     for (std::size_t i = plan.relaxation_count; i < plan.runs.size(); ++i) {
       const PlannedRun& run = plan.runs[i];
@@ -69,8 +69,8 @@ TEST(ShippedCampaigns, DemoShearRunsSeeSeveralDislocationPasses) {
 
 TEST(ShippedCampaigns, DemoHasFrictionlessAndOneFrictionalValue) {
   const Campaign demo = shipped("demo.yaml");
-  ASSERT_EQ(demo.grid.friction.size(), 2u);
-  EXPECT_EQ(std::count(demo.grid.friction.begin(), demo.grid.friction.end(), 0.0), 1);
+  ASSERT_EQ(demo.grids[0].friction.size(), 2u);
+  EXPECT_EQ(std::count(demo.grids[0].friction.begin(), demo.grids[0].friction.end(), 0.0), 1);
 }
 
 TEST(ShippedCampaigns, TinyIsShortAndCoversBothLawsAndCheckpoints) {
