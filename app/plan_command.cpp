@@ -1,8 +1,10 @@
 // `orowan plan CAMPAIGN`: what a campaign will run and what it costs, before any MPI work.
 // Prints the run counts, particle-steps, the estimated core-hours (engine/campaign/
-// cost_model.hpp), the longest run, the launch line for this machine and, with --walltime,
-// the batch-job shape for a cluster (engine/campaign/job_shape.hpp). `--calibrate` times the
-// kernel here and prints the speeds the cost model should hold.
+// cost_model.hpp: every run at full length, an upper bound) and, for adaptive campaigns, the
+// expected core-hours and wall time with adaptive stopping (engine/campaign/expected_cost.hpp),
+// the longest run, the launch line for this machine and, with --walltime, the batch-job shape
+// for a cluster (engine/campaign/job_shape.hpp). `--calibrate` times the kernel here and prints
+// the speeds the cost model should hold.
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -18,6 +20,7 @@
 #include "app/commands.hpp"
 #include "engine/campaign/campaign.hpp"
 #include "engine/campaign/cost_model.hpp"
+#include "engine/campaign/expected_cost.hpp"
 #include "engine/campaign/job_shape.hpp"
 #include "engine/campaign/kernel_speed_calibration.hpp"
 #include "engine/campaign/run_plan.hpp"
@@ -71,24 +74,62 @@ void print_runs(const engine::RunPlan& plan) {
   fmt::print("\n");
 }
 
-void print_by_size(const engine::RunPlan& plan) {
+// `expected`: the plan with each run's expected cost in place of its upper bound, for adaptive
+// campaigns (printed beside the upper bound).
+void print_by_size(const engine::RunPlan& plan, const std::optional<engine::RunPlan>& expected) {
   struct SizeTotal {
     std::size_t particles = 0, runs = 0;
-    double core_seconds = 0.0;
+    double core_seconds = 0.0, expected_core_seconds = 0.0;
   };
   std::map<std::pair<int, int>, SizeTotal> sizes;
-  for (const engine::PlannedRun& run : plan.runs) {
+  for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+    const engine::PlannedRun& run = plan.runs[i];
     SizeTotal& total = sizes[{run.scene.shape.cells_x, run.scene.shape.rows}];
     total.particles = engine::particle_count(run.scene.shape, run.scene.material);
     ++total.runs;
     total.core_seconds += run.estimated_cost;
+    if (expected) total.expected_core_seconds += expected->runs[i].estimated_cost;
   }
   const char* label = "by size:";
   for (const auto& [size, total] : sizes) {
-    fmt::print("{:17}({},{}) {} particles: {} runs, {:.4g} core-hours\n", label, size.first,
+    fmt::print("{:17}({},{}) {} particles: {} runs, {:.4g} core-hours", label, size.first,
                size.second, total.particles, total.runs, total.core_seconds / 3600.0);
+    if (expected) fmt::print(", expected {:.4g}", total.expected_core_seconds / 3600.0);
+    fmt::print("\n");
     label = "";
   }
+}
+
+// The plan with every run's estimated_cost replaced by its expected cost under adaptive
+// stopping, so the schedule estimate replays it at the expected run lengths. (The master
+// orders runs by the upper bound; this replay orders them by the expected cost, which differs
+// only in the order of runs that stop early.)
+engine::RunPlan expected_plan(engine::RunPlan plan, const engine::KernelSpeed& speed) {
+  for (engine::PlannedRun& run : plan.runs)
+    run.estimated_cost = engine::expected_core_seconds(run, speed);
+  return plan;
+}
+
+double total_cost(const engine::RunPlan& plan) {
+  double core_seconds = 0.0;
+  for (const engine::PlannedRun& run : plan.runs) core_seconds += run.estimated_cost;
+  return core_seconds;
+}
+
+void print_expected_cost(const engine::RunPlan& expected) {
+  const engine::StopModelError& error = engine::stop_model_error;
+  const double core_seconds = total_cost(expected);
+  // The per-run error as a percentage: one rms of log(predicted / measured), a factor
+  // exp(0.58) = 1.79 either way, printed as ~79%.
+  fmt::print(
+      "expected cost:   {:.4g} core-hours = {} on one core (adaptive stopping, model error "
+      "~{:.0f}% per run; upper bound above)\n",
+      core_seconds / 3600.0, duration(core_seconds), 100.0 * (std::exp(error.rms_log_ratio) - 1.0));
+  fmt::print(
+      "  (each shear run until its strain, record window and window of {} dislocation passes "
+      "allow a stop; on campaigns/adaptive.yaml predicted / measured stop steps {:.2f} ... "
+      "{:.2f}, rms of the log ratio {:.2f}: engine/campaign/expected_cost.hpp)\n",
+      engine::window_dislocation_passes, error.min_ratio, error.max_ratio, error.rms_log_ratio);
 }
 
 void print_cluster(const PlanOptions& options, const engine::RunPlan& plan,
@@ -123,14 +164,48 @@ void print_cluster(const PlanOptions& options, const engine::RunPlan& plan,
   }
 }
 
+// With the stable time-step policy: the step of each group of runs that does not take
+// time_step.max, and the cost of the policy against every run at max.
+void print_time_steps(const engine::Campaign& campaign, const engine::RunPlan& plan) {
+  if (campaign.time_step.policy != engine::TimeStepPolicy::stable) return;
+  std::map<std::tuple<double, double, bool, double>, std::size_t> groups;  // alpha, e, mu>0, dt
+  for (const engine::PlannedRun& run : plan.runs) {
+    if (run.kind != engine::RunKind::shear || run.scene.time_step >= campaign.time_step.max)
+      continue;
+    ++groups[{run.scene.shape.alpha, run.scene.restitution, run.shear.friction > 0.0,
+              run.scene.time_step}];
+  }
+  engine::Campaign fixed = campaign;
+  fixed.time_step.policy = engine::TimeStepPolicy::fixed;
+  const double fixed_cost = total_cost(engine::plan_runs(fixed));
+  fmt::print("time step:       policy stable, safety {}: every run at dt <= {:.3g} s and <= {} x "
+             "its stability bounds (kernel/stability.hpp)\n",
+             campaign.time_step.safety, campaign.time_step.max, campaign.time_step.safety);
+  if (groups.empty()) {
+    fmt::print("                 every run takes the largest step, {:.3g} s\n",
+               campaign.time_step.max);
+  }
+  for (const auto& [key, count] : groups) {
+    const auto& [alpha, restitution, frictional, dt] = key;
+    fmt::print("                 alpha {} e {}{}: {} shear runs at dt = {:.4g} s ({:.3f} x max)\n",
+               alpha, restitution, frictional ? " mu_p > 0" : "", count, dt,
+               dt / campaign.time_step.max);
+  }
+  fmt::print("                 cost of the policy: {:.4g} core-hours against {:.4g} at the fixed "
+             "step (x {:.3f})\n",
+             total_cost(plan) / 3600.0, fixed_cost / 3600.0, total_cost(plan) / fixed_cost);
+}
+
 void print_plan(const PlanOptions& options, const engine::Campaign& campaign,
                 const engine::RunPlan& plan, const engine::KernelSpeed& speed) {
-  double relaxation_particle_steps = 0.0, shear_particle_steps = 0.0, core_seconds = 0.0;
+  double relaxation_particle_steps = 0.0, shear_particle_steps = 0.0;
   for (const engine::PlannedRun& run : plan.runs) {
     (run.kind == engine::RunKind::relaxation ? relaxation_particle_steps : shear_particle_steps) +=
         engine::particle_steps(run);
-    core_seconds += run.estimated_cost;
   }
+  const double core_seconds = total_cost(plan);
+  std::optional<engine::RunPlan> expected;
+  if (campaign.protocol.adaptive_stop) expected = expected_plan(plan, speed);
   fmt::print("campaign '{}' from {} (store {})\n", campaign.name, campaign.source_path,
              campaign.store);
   fmt::print("runs:            {} = {} relaxations + {} shear runs\n", plan.runs.size(),
@@ -138,13 +213,17 @@ void print_plan(const PlanOptions& options, const engine::Campaign& campaign,
   fmt::print("particle-steps:  {:.3g} (relaxations {:.3g}, shear runs {:.3g})\n",
              relaxation_particle_steps + shear_particle_steps, relaxation_particle_steps,
              shear_particle_steps);
-  fmt::print("estimated cost:  {:.4g} core-hours = {} on one core\n", core_seconds / 3600.0,
-             duration(core_seconds));
+  // For an adaptive campaign the full-length cost is only the bound that no run exceeds.
+  const char* bound_note = expected ? " (upper bound: every run at full length)" : "";
+  fmt::print("estimated cost:  {:.4g} core-hours = {} on one core{}\n", core_seconds / 3600.0,
+             duration(core_seconds), bound_note);
   fmt::print(
       "  (kernel speed per core: {:.3g} particle-steps/s frictionless, {:.3g} with "
       "friction; engine/campaign/cost_model.hpp)\n",
       speed.frictionless, speed.frictional);
-  print_by_size(plan);
+  if (expected) print_expected_cost(*expected);
+  print_by_size(plan, expected);
+  print_time_steps(campaign, plan);
   if (const std::string spin = engine::describe_spin_instability(campaign); !spin.empty())
     spdlog::warn("{}", spin);
 
@@ -163,8 +242,15 @@ void print_plan(const PlanOptions& options, const engine::Campaign& campaign,
       "  rank 0 is the master and idles between polls (< 2% of a core), so {} ranks on {} "
       "cores keep every core computing ({} workers)\n",
       options.cores + 1, options.cores, options.cores);
-  fmt::print("  estimated wall time: {} ({:.0f}% of the workers' time busy)\n",
-             duration(schedule.makespan), 100.0 * schedule.efficiency());
+  fmt::print("  estimated wall time: {} ({:.0f}% of the workers' time busy){}\n",
+             duration(schedule.makespan), 100.0 * schedule.efficiency(),
+             expected ? ", upper bound" : "");
+  if (expected) {
+    const engine::ScheduleEstimate expected_schedule =
+        engine::estimate_schedule(*expected, options.cores);
+    fmt::print("  expected wall time:  {} with adaptive stopping ({:.0f}% busy)\n",
+               duration(expected_schedule.makespan), 100.0 * expected_schedule.efficiency());
+  }
 
   if (options.walltime_hours) print_cluster(options, plan, campaign);
 }

@@ -32,6 +32,8 @@ struct ReduceArguments {
   bool no_figures = false;
   std::vector<int> plateau_size;
   std::optional<double> plateau_restitution;
+  bool include_invalid = false;
+  std::string regime = "measured";
 };
 
 // <dir>/<stem><suffix> beside the store: campaigns/demo.h5 -> campaigns/demo.reduced.csv.
@@ -50,6 +52,9 @@ int reduce(const ReduceArguments& arguments) {
     options.plateau.rows = arguments.plateau_size[1];
   }
   options.plateau.restitution = arguments.plateau_restitution;
+  options.include_invalid = arguments.include_invalid;
+  options.regime =
+      arguments.regime == "proxy" ? reduce::RegimeSource::proxy : reduce::RegimeSource::measured;
 
   // The campaign's own lock (engine/store/lock_file.hpp): no campaign writes the store while it
   // is reduced and written into, and a running one makes `reduce` refuse.
@@ -142,6 +147,15 @@ void add_reduce_command(CLI::App& app, int& exit_code) {
       ->add_option("--plateau-restitution", arguments->plateau_restitution,
                    "plateau fit only over this nominal e")
       ->check(CLI::Range(0.0, 1.0));
+  command->add_flag("--include-invalid", arguments->include_invalid,
+                    "fit runs whose validity verdict failed too (they are left out by default; "
+                    "numerically_valid and validity_reason in the table say why)");
+  command
+      ->add_option("--regime", arguments->regime,
+                   "single-dislocation runs for the fits: measured (one defect cluster gliding "
+                   "at the Orowan velocity) or proxy (N(6-Z) alpha^{3/2} <= --regime-threshold)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"measured", "proxy"}));
   command->callback([arguments, &exit_code] { exit_code = reduce(*arguments); });
 }
 

@@ -14,7 +14,7 @@ namespace orowan::reduce {
 namespace {
 
 bool matches(const ReducedRun& run, const PlateauSelection& selection) {
-  return run.single_dislocation && std::isfinite(run.mu_b) &&
+  return run.fit_candidate && run.in_regime && std::isfinite(run.mu_b) &&
          (!selection.cells_x || run.cells_x == *selection.cells_x) &&
          (!selection.rows || run.rows == *selection.rows) &&
          (!selection.restitution || std::abs(run.restitution - *selection.restitution) < 1e-12);

@@ -75,6 +75,29 @@ ReducedRun reduce_run(const ShearRun& run, const ShearSeries& series,
     reliable = false;
   }
   reduced.errors_reliable = reliable;
+  reduced.time_step = run.time_step;
+
+  const Validity validity =
+      assess_validity(run, series, begin, reduced.mu_b, material, settings.validity);
+  reduced.mu_b_wall = validity.mu_b_wall;
+  reduced.mu_b_wall_error = validity.mu_b_wall_error;
+  reduced.wall_mismatch = validity.wall_mismatch;
+  reduced.wall_mismatch_error = validity.wall_mismatch_error;
+  reduced.stress_asymmetry = validity.stress_asymmetry;
+  reduced.stress_asymmetry_error = validity.stress_asymmetry_error;
+  reduced.rotational_energy_fraction = validity.rotational_energy_fraction;
+  reduced.time_step_over_spin_bound = validity.time_step_over_spin_bound;
+  reduced.numerically_valid = validity.numerically_valid;
+  reduced.validity_reason = validity.validity_reason;
+
+  const DislocationGlide glide = measure_glide(run, series, begin, settings.regime);
+  reduced.v_d_measured = glide.v_d_measured;
+  reduced.v_d_measured_error = glide.v_d_measured_error;
+  reduced.v_d_measured_over_orowan = glide.v_d_measured_over_orowan;
+  reduced.v_d_measured_over_orowan_error = glide.v_d_measured_over_orowan_error;
+  reduced.dislocations = glide.dislocations;
+  reduced.passes = glide.passes;
+  reduced.measured_single_dislocation = glide.measured_single_dislocation;
   reduced.single_dislocation =
       confined && single_dislocation(reduced.scaled_deficit, settings.regime_threshold);
   return reduced;

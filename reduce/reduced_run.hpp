@@ -14,13 +14,17 @@
 #include <string>
 
 #include "kernel/material.hpp"
+#include "reduce/dislocation_glide.hpp"
 #include "reduce/shear_run.hpp"
+#include "reduce/validity.hpp"
 
 namespace orowan::reduce {
 
 struct ReductionSettings {
   double window_fraction = 0.2;   // final fraction of the recorded series averaged
   double regime_threshold = 0.5;  // single dislocation: N(6-Z) alpha^{3/2} <= threshold
+  ValidityThresholds validity;
+  RegimeThresholds regime;
 };
 
 struct ReducedRun {
@@ -51,8 +55,27 @@ struct ReducedRun {
   double kappa = 0.0;              // Tsuji kappa(e)
   bool single_dislocation = false;
   bool errors_reliable = false;  // every block-averaged error above is reliable
+  double time_step = 0.0;        // [s]
+
+  // The validity verdict (validity.hpp).
+  double mu_b_wall = 0.0, mu_b_wall_error = 0.0;
+  double wall_mismatch = 0.0, wall_mismatch_error = 0.0;
+  double stress_asymmetry = 0.0, stress_asymmetry_error = 0.0;
+  double rotational_energy_fraction = 0.0;
+  double time_step_over_spin_bound = 0.0;
+  bool numerically_valid = false;
+  std::string validity_reason;
+
+  // The measured dislocation (dislocation_glide.hpp).
+  double v_d_measured = 0.0, v_d_measured_error = 0.0;
+  double v_d_measured_over_orowan = 0.0, v_d_measured_over_orowan_error = 0.0;
+  double dislocations = 0.0;
+  double passes = 0.0;
+  bool measured_single_dislocation = false;
 
   // Set by the fits (reduction.hpp), not by reduce_run:
+  bool fit_candidate = false;  // numerically valid, or every run with --include-invalid
+  bool in_regime = false;      // single-dislocation by the regime source the fits use
   bool in_plateau_fit = false;
   bool in_empirical_fit = false;
   double empirical_mu_b = 0.0;       // the fitted empirical model at this run's parameters

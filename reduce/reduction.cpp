@@ -22,7 +22,7 @@ void fit_empirical_model(Reduction& reduction) {
   std::vector<std::size_t> used;
   for (std::size_t i = 0; i < reduction.runs.size(); ++i) {
     const ReducedRun& run = reduction.runs[i];
-    if (run.single_dislocation && run.mu_b > 0.0 && std::isfinite(run.mu_b)) {
+    if (run.fit_candidate && run.in_regime && run.mu_b > 0.0 && std::isfinite(run.mu_b)) {
       samples.push_back(friction_sample(run));
       used.push_back(i);
     }
@@ -43,7 +43,9 @@ void measure_collapse(Reduction& reduction) {
   std::vector<long> group;
   std::map<std::pair<double, double>, long> labels;  // (mu_p, e) -> group label
   for (const ReducedRun& run : reduction.runs) {
-    if (!(run.mu_b > 0.0) || !std::isfinite(run.mu_b) || !(run.inertial_number > 0.0)) continue;
+    if (!run.fit_candidate || !(run.mu_b > 0.0) || !std::isfinite(run.mu_b) ||
+        !(run.inertial_number > 0.0))
+      continue;
     velocity_ratio.push_back(run.velocity_ratio);
     inertial.push_back(run.inertial_number);
     mu_b.push_back(run.mu_b);
@@ -61,6 +63,18 @@ Reduction fit_reduced_runs(std::vector<ReducedRun> runs, const ReductionOptions&
   Reduction reduction;
   reduction.options = options;
   reduction.runs = std::move(runs);
+  for (ReducedRun& run : reduction.runs) {
+    run.fit_candidate = run.numerically_valid || options.include_invalid;
+    run.in_regime = options.regime == RegimeSource::measured ? run.measured_single_dislocation
+                                                             : run.single_dislocation;
+    if (!run.numerically_valid) ++reduction.invalid;
+    if (!run.fit_candidate) ++reduction.left_out;
+    RegimeAgreement& agreement = reduction.regime_agreement;
+    if (run.measured_single_dislocation && run.single_dislocation) ++agreement.both;
+    if (run.measured_single_dislocation && !run.single_dislocation) ++agreement.measured_only;
+    if (!run.measured_single_dislocation && run.single_dislocation) ++agreement.proxy_only;
+    if (!run.measured_single_dislocation && !run.single_dislocation) ++agreement.neither;
+  }
 
   reduction.plateau = fit_plateau(reduction.runs, options.plateau);
   if (reduction.plateau.determined)

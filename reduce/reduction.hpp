@@ -15,16 +15,31 @@
 
 namespace orowan::reduce {
 
+// Which runs count as single-dislocation runs in the fits: the measured regime (one defect
+// cluster gliding at the Orowan velocity, dislocation_glide.hpp) or the study's proxy
+// N(6-Z) alpha^{3/2} <= threshold.
+enum class RegimeSource { measured, proxy };
+
 struct ReductionOptions {
   ReductionSettings settings;
+  RegimeSource regime = RegimeSource::measured;
+  bool include_invalid = false;  // fit runs whose validity verdict failed too
   PlateauSelection plateau;
   int collapse_degree = 3;  // of the master curve in log x (collapse.hpp)
+};
+
+// How the measured regime and the study's proxy agree over the reduced runs.
+struct RegimeAgreement {
+  std::size_t both = 0, measured_only = 0, proxy_only = 0, neither = 0;
 };
 
 struct Reduction {
   ReductionOptions options;
   StoreRunCounts counts;
   std::vector<ReducedRun> runs;
+  std::size_t invalid = 0;       // runs whose validity verdict failed
+  std::size_t left_out = 0;      // of which left out of the fits (0 with include_invalid)
+  RegimeAgreement regime_agreement;
   PlateauFit plateau;  // over options.plateau
   std::vector<PlateauFit> plateau_by_size_and_restitution;
   EmpiricalFit empirical;  // over the single-dislocation runs with mu_b > 0

@@ -82,9 +82,64 @@ void append_collapse(std::string& text, const std::string& name, const CollapseQ
 
 }  // namespace
 
+void append_validity(std::string& text, const Reduction& reduction, std::size_t max_rows) {
+  text += fmt::format(
+      "\nValidity (docs/reduce.md): {} of {} runs numerically valid; {} left out of the fits{}\n",
+      reduction.runs.size() - reduction.invalid, reduction.runs.size(), reduction.left_out,
+      reduction.options.include_invalid ? " (--include-invalid)" : "");
+  std::size_t shown = 0;
+  for (const ReducedRun& run : reduction.runs) {
+    if (run.numerically_valid) continue;
+    if (shown++ == max_rows) {
+      text += "  ... more in the CSV file (column validity_reason)\n";
+      break;
+    }
+    text += fmt::format("  ({},{}) alpha {} rate {:g} mu_p {:g} e {:g}: {}\n", run.cells_x,
+                        run.rows, run.alpha, run.shear_rate, run.friction, run.restitution,
+                        run.validity_reason);
+  }
+}
+
+void append_glide(std::string& text, const Reduction& reduction, std::size_t max_rows) {
+  const auto& runs = reduction.runs;
+  text += fmt::format(
+      "\nMeasured dislocation against Orowan's relation v_d = L H shear_rate / b "
+      "(v_d_measured: glide of the core relative to the upper half)\n");
+  text += fmt::format("{:>9} {:>5} {:>7} {:>6} {:>5} {:>9} {:>22} {:>5} {:>9} {:>9} {:>6}\n",
+                      "size", "alpha", "rate", "mu_p", "e", "v_d/v_s", "v_d_measured/v_d",
+                      "disl", "passes", "measured", "proxy");
+  std::size_t shown = 0;
+  for (const ReducedRun& run : runs) {
+    if (shown++ == max_rows) {
+      text += fmt::format("... {} more runs in the CSV file\n", runs.size() - max_rows);
+      break;
+    }
+    text += fmt::format(
+        "{:>9} {:>5.3f} {:>7.3g} {:>6.0e} {:>5.2f} {:>9.3e} {:>22} {:>5g} {:>9.1f} {:>9} {:>6}\n",
+        fmt::format("({},{})", run.cells_x, run.rows), run.alpha, run.shear_rate, run.friction,
+        run.restitution, run.velocity_ratio,
+        fmt::format("{:.4f} +- {:.4f}", run.v_d_measured_over_orowan,
+                    run.v_d_measured_over_orowan_error),
+        run.dislocations, run.passes, run.measured_single_dislocation ? "1-d" : "-",
+        run.single_dislocation ? "1-d" : "-");
+  }
+  const RegimeAgreement& a = reduction.regime_agreement;
+  text += fmt::format(
+      "\nSingle-dislocation regime, measured (one cluster at v_d) against the proxy "
+      "N(6-Z) alpha^{{3/2}} <= {:g}; the fits use the {} regime:\n"
+      "                 proxy yes  proxy no\n"
+      "  measured yes   {:>9}  {:>8}\n"
+      "  measured no    {:>9}  {:>8}\n",
+      reduction.options.settings.regime_threshold,
+      reduction.options.regime == RegimeSource::measured ? "measured" : "proxy", a.both,
+      a.measured_only, a.proxy_only, a.neither);
+}
+
 std::string format_report(const Reduction& reduction, std::size_t max_table_rows) {
   std::string text;
   append_table(text, reduction, max_table_rows);
+  append_validity(text, reduction, max_table_rows);
+  append_glide(text, reduction, max_table_rows);
   text += fmt::format(
       "\nPlateau fit mu_b = mu_0 + c mu_p (study, (400,40), e = 0.4: mu_0 = "
       "{:g}, c = {:g}):\n",

@@ -22,6 +22,10 @@ struct ShearRun {
   double dislocation_speed = 0.0;  // v_d = L H shear_rate / b [m/s]
   double sound_speed = 0.0;        // v_s = sqrt(E sqrt(alpha) / rho) [m/s]
   long mobile_count = 0;           // N
+  double time_step = 0.0;          // dt [s]
+  double length = 0.0;             // L [m], the period in x
+  double height = 0.0;             // H [m], y of the top wall row
+  double depth = 0.0;              // d [m], thickness of the layer (the particle diameter)
 };
 
 // The recorded series the reducer uses, each of the run's series_length records.
@@ -31,6 +35,12 @@ struct ShearSeries {
   std::vector<double> sigma_yy;              // [Pa]
   std::vector<double> sigma_xy;              // [Pa], from r_x F_y
   std::vector<double> coordination_deficit;  // N (6 - Z)
+  std::vector<double> sigma_yx;              // [Pa], from r_y F_x
+  std::vector<double> wall_force_x;          // contact force on the top wall [N]
+  std::vector<double> kinetic_energy;        // translational + rotational [J]
+  std::vector<double> rotational_kinetic_energy;  // [J]
+  std::vector<double> dislocation_count;     // clusters of defects large enough to be cores
+  std::vector<double> core_x;                // unwrapped x of the largest cluster [m] (NaN: none)
 };
 
 }  // namespace orowan::reduce

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 
@@ -67,6 +68,9 @@ StoreReader::StoreReader(const std::string& path)
   const auto dislocation_speed = column<double>(table, "v_d", rows, path);
   const auto sound_speed = column<double>(table, "v_s", rows, path);
   const auto mobile_count = column<std::int64_t>(table, "N", rows, path);
+  const auto time_step = column<double>(table, "time_step", rows, path);
+  const auto length = column<double>(table, "L", rows, path);
+  const auto height = column<double>(table, "H", rows, path);
   const auto status = column<std::int64_t>(table, "status", rows, path);
   const auto series_length = column<std::int64_t>(table, "series_length", rows, path);
 
@@ -117,6 +121,10 @@ StoreReader::StoreReader(const std::string& path)
     run.dislocation_speed = dislocation_speed[row];
     run.sound_speed = sound_speed[row];
     run.mobile_count = static_cast<long>(mobile_count[row]);
+    run.time_step = time_step[row];
+    run.length = length[row];
+    run.height = height[row];
+    run.depth = material_.diameter;
     done_.push_back(run);
   }
 }
@@ -125,6 +133,8 @@ ShearSeries StoreReader::series(const ShearRun& run) const {
   const hdf5::Group group = hdf5::Group::open(file_, layout::series);
   const std::size_t length = lengths_.at(run.shear_row);
   const auto row = [&](const char* name) {
+    // Stores of format 1 lack the newer observables: NaN, i.e. not measured.
+    if (!hdf5::exists(group, name)) return std::vector<double>(length, std::nan(""));
     const hdf5::Dataset dataset = hdf5::Dataset::open(group, name);
     if (length > dataset.row_size())
       throw std::runtime_error(fmt::format("{}: run {} claims {} records, {}/{} holds {}", path_,
@@ -140,6 +150,12 @@ ShearSeries StoreReader::series(const ShearRun& run) const {
   series.sigma_yy = row("sigma_yy");
   series.sigma_xy = row("sigma_xy");
   series.coordination_deficit = row("coordination_deficit");
+  series.sigma_yx = row("sigma_yx");
+  series.wall_force_x = row("wall_force_x");
+  series.kinetic_energy = row("kinetic_energy");
+  series.rotational_kinetic_energy = row("rotational_kinetic_energy");
+  series.dislocation_count = row("dislocation_count");
+  series.core_x = row("core_x");
   return series;
 }
 

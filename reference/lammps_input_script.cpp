@@ -35,12 +35,18 @@ std::string observable_output(const LammpsJob& job) {
       "c_particle_stress[2] c_particle_stress[4]\n"
       "compute         particle_contacts all contact/atom\n"
       "compute         mobile_contacts mobile reduce sum c_particle_contacts\n"
+      // The contact force on the top wall (fix move leaves its atoms' forces alone) and the
+      // mobile particles' translational and rotational kinetic energy.
+      "compute         top_wall_force top_wall reduce sum fx\n"
+      "compute         mobile_translation mobile ke\n"
+      "compute         mobile_rotation mobile erotate/sphere\n"
       "variable        volume equal {volume:.17g}\n"
       "variable        sigma_xx equal -c_mobile_stress[1]/v_volume\n"
       "variable        sigma_yy equal -c_mobile_stress[2]/v_volume\n"
       "variable        sigma_xy equal -c_mobile_stress[3]/v_volume\n"
       "fix             observables all ave/time {k} 1 {k} v_sigma_xx v_sigma_yy v_sigma_xy "
-      "c_mobile_contacts file {file} format \" %.17g\"\n",
+      "c_mobile_contacts c_top_wall_force c_mobile_translation c_mobile_rotation "
+      "file {file} format \" %.17g\"\n",
       fmt::arg("volume", job.box.volume()), fmt::arg("k", job.observable_interval),
       fmt::arg("file", lammps_observables_file_name));
 }

@@ -83,8 +83,13 @@ std::vector<LammpsObservables> read_lammps_observables(const std::filesystem::pa
     std::istringstream fields(line);
     LammpsObservables o;
     double contacts = 0.0;
-    fields >> o.step >> o.sigma_xx >> o.sigma_yy >> o.sigma_xy >> contacts;
-    if (!fields) malformed(path, line_number, "step sigma_xx sigma_yy sigma_xy contacts");
+    fields >> o.step >> o.sigma_xx >> o.sigma_yy >> o.sigma_xy >> contacts >> o.wall_force_x >>
+        o.translational_energy >> o.rotational_energy;
+    if (!fields) {
+      malformed(path, line_number,
+                "step sigma_xx sigma_yy sigma_xy contacts wall_force_x translational_energy "
+                "rotational_energy");
+    }
     o.mobile_contacts = std::lround(contacts);
     if (static_cast<double>(o.mobile_contacts) != contacts) {
       malformed(path, line_number, "an integral contact count");

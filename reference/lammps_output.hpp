@@ -23,6 +23,9 @@ struct LammpsObservables {
   double sigma_yy = 0.0;     // [Pa]
   double sigma_xy = 0.0;     // [Pa], from r_x F_y (LAMMPS' xy virial component)
   long mobile_contacts = 0;  // contacts of mobile atoms: Z = mobile_contacts / N
+  double wall_force_x = 0.0;          // contact force on the top wall [N]
+  double translational_energy = 0.0;  // mobile atoms (LAMMPS compute ke) [J]
+  double rotational_energy = 0.0;     // mobile atoms (compute erotate/sphere) [J]
 };
 
 LammpsSnapshot read_lammps_snapshot(const std::filesystem::path& path);

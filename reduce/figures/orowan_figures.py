@@ -21,9 +21,18 @@ docs/store.md; quantities: docs/reduce.md) and writes, in PNG and PDF:
                                     c_0 kappa alpha^{1/2} v_d/v_s + c_1 (v_d/v_s)^3, with the fit
   configuration                     a configuration coloured by contact number: the dislocation
                                     core is where the contact number departs from 6
+  core_trajectory                   the core's glide relative to the upper half, (core_x - v_w t)/L
+                                    in passes, for the rates of one scene (most rates, mu_p = 0
+                                    preferred): per unit strain against strain, with Orowan's
+                                    H/b; the slowest two rates' glide minus Orowan's
+                                    H shear_rate t / b against time
+  orowan_ratio                      |v_d measured|/v_d and the median number of dislocations
+                                    against v_d/v_s
 
 Unless a figure compares them, the panels show the reference group: mu_p = its smallest value and
-e = the value closest to 0.4 (the study's), all alpha and sizes. A panel without data says so.
+e = the value closest to 0.4 (the study's), all alpha and sizes. Runs the reducer flagged
+numerically invalid (numerically_valid = 0) are crosses; error bars are the reducer's standard
+errors. A panel without data says so (also for quantities an older store did not record).
 Needs /usr/bin/python3 with python3-matplotlib, python3-h5py and python3-numpy (Debian).
 """
 
@@ -39,6 +48,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import EllipseCollection  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
+from matplotlib.ticker import NullLocator  # noqa: E402
 
 FIGURES = (
     "stress_strain",
@@ -51,6 +61,8 @@ FIGURES = (
     "plateau_fit",
     "empirical_fit",
     "configuration",
+    "core_trajectory",
+    "orowan_ratio",
 )
 
 SINGLE_COLUMN = 3.4  # inches, a journal column
@@ -191,42 +203,131 @@ def colours(count, cmap="viridis"):
     return [colour_map(0.85 * i / max(count - 1, 1)) for i in range(count)]
 
 
+INVALID_LABEL = "numerically invalid (x)"
+ERROR_BARS = dict(elinewidth=0.5, capsize=0)
+
+
+def invalid_of(table):
+    """True for runs the reducer flagged numerically invalid (numerically_valid == 0); a store
+    reduced before the validity checks has no such column: every run counts as valid."""
+    valid = table.get("numerically_valid")
+    count = len(table["mu_b"]) if "mu_b" in table else 0
+    if valid is None or len(valid) != count:
+        return np.zeros(count, dtype=bool)
+    return np.asarray(valid) == 0
+
+
+def clean_error(values):
+    """Error bars with non-finite or negative entries as 0 (not drawn); None stays None."""
+    if values is None:
+        return None
+    values = np.asarray(values, dtype=float)
+    return np.where(np.isfinite(values) & (values >= 0), values, 0.0)
+
+
+def error_of(table, name):
+    """The reducer's error column name, cleaned, or None if the store lacks it."""
+    return clean_error(table.get(name))
+
+
+def invalid_handle():
+    return Line2D([], [], color="0.3", marker="x", linestyle="none", label=INVALID_LABEL)
+
+
 def by_alpha_and_size(ax, table, mask, x, y, yerr=None, xerr=None, open_mask=None):
-    """Scatter coloured by alpha and marked by size; returns the legend handles."""
+    """Scatter coloured by alpha and marked by size, numerically invalid runs as crosses of the
+    same colour; returns the legend handles (the alphas' list ends with the crosses' entry when
+    any are shown)."""
     alphas = sorted(np.unique(table["alpha"][mask]))
     sizes = sizes_of({k: v[mask] for k, v in table.items()})
     alpha_colours = dict(zip(alphas, colours(len(alphas))))
+    invalid = invalid_of(table)
+    yerr, xerr = clean_error(yerr), clean_error(xerr)
     for alpha in alphas:
         for s, size in enumerate(sizes):
             keep = (mask & np.isclose(table["alpha"], alpha) & (table["N_x"] == size[0])
                     & (table["N_y"] == size[1]))
+            marker = MARKERS[s % len(MARKERS)]
             if open_mask is not None:
-                groups = ((keep & ~open_mask, alpha_colours[alpha]), (keep & open_mask, "none"))
+                groups = ((keep & ~invalid & ~open_mask, marker, alpha_colours[alpha]),
+                          (keep & ~invalid & open_mask, marker, "none"))
             else:
-                groups = ((keep, alpha_colours[alpha]),)
-            for subset, face in groups:
+                groups = ((keep & ~invalid, marker, alpha_colours[alpha]),)
+            groups += ((keep & invalid, "x", alpha_colours[alpha]),)
+            for subset, shape, face in groups:
                 if not np.any(subset):
                     continue
                 order = np.argsort(x[subset])
                 ax.errorbar(x[subset][order], y[subset][order],
                             yerr=None if yerr is None else yerr[subset][order],
                             xerr=None if xerr is None else xerr[subset][order],
-                            marker=MARKERS[s % len(MARKERS)], linestyle="none",
-                            color=alpha_colours[alpha], markerfacecolor=face, elinewidth=0.6)
+                            marker=shape, linestyle="none", color=alpha_colours[alpha],
+                            markerfacecolor=face, **ERROR_BARS)
     alpha_handles = [Line2D([], [], color=alpha_colours[a], marker="o", linestyle="none",
                             label=rf"$\alpha = {a:g}$") for a in alphas]
     size_handles = [Line2D([], [], color="0.3", marker=MARKERS[s % len(MARKERS)],
                            linestyle="none", markerfacecolor="none", label=f"({n},{m})")
                     for s, (n, m) in enumerate(sizes)]
+    if np.any(mask & invalid):
+        alpha_handles.append(invalid_handle())
     return alpha_handles, size_handles
+
+
+LEGEND_LOCATIONS = ("upper left", "lower right", "upper center", "lower center", "center right",
+                    "center left", "upper right", "lower left")
+
+
+def clear_legend(ax, handles, preferred, avoid=(), **options):
+    """A legend at the preferred location unless it covers data points, drawn lines, texts or
+    the boxes in avoid (display coordinates): then at the one of LEGEND_LOCATIONS that covers
+    least (markers count most, then other legends and texts, then lines)."""
+    renderer = ax.figure.canvas.get_renderer()
+    markers, strokes = [], []
+    for line in ax.get_lines():
+        xy = line.get_transform().transform(line.get_xydata())
+        xy = xy[np.all(np.isfinite(xy), axis=1)]
+        if line.get_marker() not in (None, "None", "none", ""):
+            markers.append(xy)
+        if line.get_linestyle() not in ("None", "none", "", " ") and len(xy) > 1:
+            # Points every ~2 pixels along the drawn line.
+            for start, end in zip(xy[:-1], xy[1:]):
+                steps = int(min(np.hypot(*(end - start)) / 2, 2000)) + 1
+                strokes.append(start + np.linspace(0, 1, steps)[:, None] * (end - start))
+    markers = np.concatenate(markers) if markers else np.zeros((0, 2))
+    strokes = np.concatenate(strokes) if strokes else np.zeros((0, 2))
+    boxes = list(avoid) + [text.get_window_extent(renderer) for text in ax.texts]
+
+    def inside(points, box):
+        return np.sum((points[:, 0] >= box.x0) & (points[:, 0] <= box.x1)
+                      & (points[:, 1] >= box.y0) & (points[:, 1] <= box.y1))
+
+    def shared_area(box, other):
+        width = min(box.x1, other.x1) - max(box.x0, other.x0)
+        height = min(box.y1, other.y1) - max(box.y0, other.y0)
+        return max(width, 0) * max(height, 0)
+
+    best, best_cost = preferred, None
+    for location in (preferred,) + tuple(l for l in LEGEND_LOCATIONS if l != preferred):
+        legend = ax.legend(handles=handles, loc=location, **options)
+        box = legend.get_window_extent(renderer).padded(3)
+        legend.remove()
+        cost = (100 * inside(markers, box) + inside(strokes, box)
+                + sum(shared_area(box, other) for other in boxes))
+        if best_cost is None or cost < best_cost:
+            best, best_cost = location, cost
+        if cost == 0:
+            break
+    return ax.legend(handles=handles, loc=best, **options)
 
 
 def two_legends(ax, alpha_handles, size_handles, location_a="upper left",
                 location_b="lower right"):
-    first = ax.legend(handles=alpha_handles, loc=location_a, handletextpad=0.2)
+    """The alpha legend and the size legend, each where it hides no point (if it can)."""
+    first = clear_legend(ax, alpha_handles, location_a, handletextpad=0.2)
     ax.add_artist(first)
-    ax.legend(handles=size_handles, loc=location_b, handletextpad=0.2, title="size",
-              title_fontsize=7.5)
+    renderer = ax.figure.canvas.get_renderer()
+    clear_legend(ax, size_handles, location_b, avoid=[first.get_window_extent(renderer)],
+                 handletextpad=0.2, title="size", title_fontsize=7.5)
 
 
 def positive(*arrays):
@@ -316,7 +417,8 @@ def steady_against(store, reference, x_name, x_label, y_of, y_label, log_y=True,
     if not np.any(mask):
         no_data(ax, f"no run with positive {x_label} and {y_label}\nin {reference.label()}")
         return fig
-    handles = by_alpha_and_size(ax, table, mask, x, y, yerr=yerr)
+    handles = by_alpha_and_size(ax, table, mask, x, y, yerr=yerr,
+                                xerr=table.get(x_name + "_error"))
     log_axes(ax, True, log_y)
     ax.set_xlabel(x_label)
     ax.set_ylabel(y_label)
@@ -346,9 +448,13 @@ def friction_and_damping(store, reference):
         return fig
     x = table["v_d_over_v_s"]
     mu = table["mu_b"]
+    mu_error = error_of(table, "mu_b_error")
     usable = positive(x, mu)
+    invalid = invalid_of(table)
+    shown_invalid = [False]
 
-    def panel(ax, mask, key, symbol, cmap, x_values, y_values, x_label, y_label, title):
+    def panel(ax, mask, key, symbol, cmap, x_values, y_values, y_errors, x_label, y_label,
+              title):
         values = sorted(np.unique(table[key][mask]))
         if not np.any(mask) or not values:
             no_data(ax, "no run with positive values", title)
@@ -358,24 +464,41 @@ def friction_and_damping(store, reference):
                     va="top", fontsize=7, color="0.4")
         for colour, value in zip(colours(len(values), cmap), values):
             keep = mask & np.isclose(table[key], value, rtol=0, atol=1e-15)
-            ax.errorbar(x_values[keep], y_values[keep], marker="o", linestyle="none",
-                        color=colour, label=rf"${symbol} = {value:g}$")
+            for subset, shape, label in ((keep & ~invalid, "o", rf"${symbol} = {value:g}$"),
+                                         (keep & invalid, "x", None)):
+                if not np.any(subset):
+                    continue
+                ax.errorbar(x_values[subset], y_values[subset],
+                            yerr=None if y_errors is None else y_errors[subset], marker=shape,
+                            linestyle="none", color=colour, label=label, **ERROR_BARS)
         log_axes(ax)
         ax.set_xlabel(x_label)
         ax.set_ylabel(y_label)
         ax.set_title(title)
-        ax.legend(loc="lower right")
+        handles = [Line2D([], [], color=c, marker="o", linestyle="none",
+                          label=rf"${symbol} = {v:g}$")
+                   for c, v in zip(colours(len(values), cmap), values)]
+        shown_invalid[0] |= bool(np.any(mask & invalid))
+        ax.legend(handles=handles, loc="lower right")
 
     panel(axes[0], usable & reference.mask(table, friction=False), "friction", r"\mu_p", "viridis",
-          x, mu, r"$v_d/v_s$", r"$\mu_b$", f"(a) by $\\mu_p$, {reference.label(friction=False)}")
+          x, mu, mu_error, r"$v_d/v_s$", r"$\mu_b$",
+          f"(a) by $\\mu_p$, {reference.label(friction=False)}")
     panel(axes[1], usable & reference.mask(table, restitution=False), "restitution", "e", "cividis",
-          x, mu, r"$v_d/v_s$", r"$\mu_b$", f"(b) by $e$, {reference.label(restitution=False)}")
+          x, mu, mu_error, r"$v_d/v_s$", r"$\mu_b$",
+          f"(b) by $e$, {reference.label(restitution=False)}")
     scaled_x = table["kappa"] * x
     scaled_mu = mu / np.sqrt(table["alpha"])
     panel(axes[2], positive(scaled_x, scaled_mu) & reference.mask(table, restitution=False),
-          "restitution", "e", "cividis", scaled_x, scaled_mu, r"$\kappa\, v_d/v_s$",
-          r"$\mu_b/\alpha^{1/2}$", f"(c) damping, {reference.label(restitution=False)}")
-    fig.tight_layout()
+          "restitution", "e", "cividis", scaled_x, scaled_mu,
+          None if mu_error is None else mu_error / np.sqrt(table["alpha"]),
+          r"$\kappa\, v_d/v_s$", r"$\mu_b/\alpha^{1/2}$",
+          f"(c) damping, {reference.label(restitution=False)}")
+    if shown_invalid[0]:  # one entry for the three panels, below them, clear of the points
+        fig.tight_layout(rect=(0, 0.06, 1, 1))
+        fig.legend(handles=[invalid_handle()], loc="lower center", bbox_to_anchor=(0.5, 0.0))
+    else:
+        fig.tight_layout()
     return fig
 
 
@@ -388,8 +511,13 @@ def plateau_fit(store, reference):
         no_data(ax, f"plateau fit not made:\n{reason}")
         return fig
     friction = table["friction"][used]
-    ax.errorbar(friction, table["mu_b"][used], yerr=table["mu_b_error"][used], marker="o",
-                linestyle="none", color="C0", label="runs")
+    invalid = invalid_of(table)[used]
+    mu_error = error_of(table, "mu_b_error")
+    for subset, shape, label in ((~invalid, "o", "runs"), (invalid, "x", INVALID_LABEL)):
+        if np.any(subset):
+            ax.errorbar(friction[subset], table["mu_b"][used][subset],
+                        yerr=None if mu_error is None else mu_error[used][subset], marker=shape,
+                        linestyle="none", color="C0", label=label, **ERROR_BARS)
     mu_0 = store.attribute("plateau_mu_0")
     slope = store.attribute("plateau_c")
     smallest = np.min(friction[friction > 0], initial=1e-4)
@@ -400,6 +528,10 @@ def plateau_fit(store, reference):
     ax.plot(grid, store.attribute("study_plateau_mu_0") + store.attribute("study_plateau_c") * grid,
             color="0.5", linestyle="--", label="study (400,40), $e = 0.4$")
     ax.set_xscale("symlog", linthresh=smallest / 10)
+    # Ticks at 0 and the decades from the linear threshold on (the default also labels 10^-6
+    # inside the linear part, on top of the 0).
+    ax.set_xticks([0.0] + [10.0**k for k in range(int(np.ceil(np.log10(smallest / 10))),
+                                                  int(np.floor(np.log10(np.max(grid)))) + 1)])
     ax.set_yscale("log")
     ax.set_xlabel(r"$\mu_p$")
     ax.set_ylabel(r"$\mu_b$")
@@ -460,6 +592,213 @@ def empirical_fit(store, reference):
     ax.set_title("(b) all runs; open: outside the single-dislocation regime (not fitted)")
     ax.legend(handles=handles[0], loc="upper left", handletextpad=0.2)
     fig.tight_layout()
+    return fig
+
+
+def core_scene(table):
+    """Rows of the scene (size, alpha, e, mu_p) with the most shear rates, mu_p = 0 preferred;
+    ties: e closest to 0.4, then alpha closest to the median alpha, then the larger size."""
+    keys = sorted({(int(n), int(m), float(a), float(e), float(f)) for n, m, a, e, f in
+                   zip(table["N_x"], table["N_y"], table["alpha"], table["restitution"],
+                       table["friction"])})
+    median_alpha = np.median(table["alpha"])
+
+    def rows_of(key):
+        return np.flatnonzero((table["N_x"] == key[0]) & (table["N_y"] == key[1])
+                              & np.isclose(table["alpha"], key[2], rtol=0, atol=1e-12)
+                              & np.isclose(table["restitution"], key[3], rtol=0, atol=1e-12)
+                              & np.isclose(table["friction"], key[4], rtol=0, atol=1e-15))
+
+    def rank(key):
+        rates = len(np.unique(table["shear_rate"][rows_of(key)]))
+        return (key[4] != 0, -rates, abs(key[3] - REFERENCE_RESTITUTION),
+                abs(key[2] - median_alpha), -key[0] * key[1])
+
+    key = min(keys, key=rank)
+    rows = rows_of(key)
+    return key, rows[np.argsort(table["shear_rate"][rows], kind="stable")]
+
+
+def core_glide(store, run_row):
+    """Strain and time t = strain / shear_rate [s] since the core's first recorded position, and
+    its glide relative to the upper half since then in passes, (core_x - v_w t)/L with
+    v_w = shear_rate H (NaN where no core was found)."""
+    runs = store.runs
+    rate = runs["shear_rate"][run_row]
+    strain = store.series(run_row, "strain")
+    time = strain / rate
+    wall_speed = rate * runs["H"][run_row]  # v_w [m/s]
+    passes = (store.series(run_row, "core_x") - wall_speed * time) / runs["L"][run_row]
+    found = np.flatnonzero(np.isfinite(passes))
+    if not found.size:
+        return strain[:0], time[:0], passes[:0]
+    first = found[0]
+    return (strain[first:] - strain[first], time[first:] - time[first],
+            passes[first:] - passes[first])
+
+
+def core_trajectory(store, reference):
+    """The core's glide relative to the upper half for every rate of one scene, against Orowan's
+    relation (one dislocation carrying all the slip moves H shear_rate / b passes per second):
+    (a) passes per unit strain against strain (log x), flat at H/b for a steady glide at v_d,
+    below where the crystal breaks down; (b) for the slowest two rates, the glide minus Orowan's
+    H shear_rate t / b against time, on linear axes in passes (right axis: lattice columns
+    b = L/N_x), where the core's hops from column to column show as steps or a sawtooth and a
+    lag or a slip elsewhere as a drift. Time and glide count from the first recorded core."""
+    table = store.reduced
+    fig, axes = plt.subplots(1, 2, figsize=(DOUBLE_COLUMN, 2.9))
+    titles = ("(a) every rate", "(b) the slowest two rates")
+    if not store.count:
+        for ax, title in zip(axes, titles):
+            no_data(ax, "no reduced shear run", title)
+        return fig
+    if "results/series/core_x" not in store.file:
+        for ax, title in zip(axes, titles):
+            no_data(ax, "the core position (core_x) is\nnot recorded in this store", title)
+        return fig
+    key, rows = core_scene(table)
+    runs = store.runs
+    invalid = invalid_of(table)
+    line_colours = dict(zip(rows, colours(len(rows))))
+    glides = {row: core_glide(store, table["run_row"][row]) for row in rows}
+    rows = np.array([row for row in rows if glides[row][2].size > 1], dtype=int)
+    if not rows.size:
+        for ax, title in zip(axes, titles):
+            no_data(ax, "no recorded core position in the runs of\n"
+                    f"({key[0]},{key[1]}), alpha {key[2]:g}, e {key[3]:g}, mu_p {key[4]:g}",
+                    title)
+        return fig
+
+    def label(row):
+        text = rf"$\dot\gamma = {table['shear_rate'][row]:g}\,$s$^{{-1}}$"
+        return text + " (invalid)" if invalid[row] else text
+
+    def orowan_per_strain(row):  # passes per unit strain of a glide at v_d
+        run_row = table["run_row"][row]
+        return runs["H"][run_row] / runs["b"][run_row]
+
+    # (a) fastest first, so that the short series of the slow rates lie on top.
+    ax = axes[0]
+    for row in rows[::-1]:
+        strain, _, passes = glides[row]
+        shown = np.isfinite(passes) & (strain > 0)
+        ax.plot(strain[shown], passes[shown] / strain[shown], color=line_colours[row],
+                linewidth=0.8, label=label(row))
+    per_strain = orowan_per_strain(rows[0])
+    ax.axhline(per_strain, color="k", linestyle="--", linewidth=0.8, zorder=0,
+               label=rf"Orowan: $H/b = {per_strain:.3g}$")
+    ax.set_xscale("log")
+    ax.set_xlabel(r"strain $\gamma$")
+    ax.set_ylabel(r"core glide / $L\gamma$ (passes / strain)")
+    ax.set_title(f"(a) ({key[0]},{key[1]}), $\\alpha = {key[2]:g}$, $e = {key[3]:g}$, "
+                 f"$\\mu_p = {key[4]:g}$")
+    handles, labels = ax.get_legend_handles_labels()
+    rate_handles, rate_labels = handles[-2::-1], labels[-2::-1]  # slowest first
+    ax.legend(handles[-1:], labels[-1:], loc="lower left", handlelength=2.0)
+
+    # (b) the slowest two rates: the glide minus Orowan's, against time.
+    ax = axes[1]
+    lowest, highest = np.inf, -np.inf
+    for row in rows[:2]:
+        strain, time, passes = glides[row]
+        shown = np.isfinite(passes)
+        time, lag = time[shown], passes[shown] - orowan_per_strain(row) * strain[shown]
+        ax.plot(time, lag, color=line_colours[row], linestyle="none", marker="o",
+                markersize=1.2, markeredgewidth=0, alpha=0.6)
+        # The mean over one pass: a drift is a lag or a slip elsewhere, the scatter about it
+        # the hops (at most a column or two per record when the records do not resolve them).
+        per_pass = int(round(1 / (orowan_per_strain(row) * table["shear_rate"][row]
+                                  * np.median(np.diff(time))))) if time.size > 1 else 1
+        width = min(max(per_pass, 3), max(lag.size // 3, 1))
+        if lag.size >= width > 1:
+            mean = np.convolve(lag, np.ones(width) / width, mode="valid")
+            mean_time = time[width // 2:width // 2 + mean.size]
+            ax.plot(mean_time, mean, color=line_colours[row], linewidth=1.0)
+            ax.annotate(rf"{table['shear_rate'][row]:g}$\,$s$^{{-1}}$",
+                        (mean_time[-1], mean[-1]), xytext=(3, 0), textcoords="offset points",
+                        va="center", fontsize=6.5, color=line_colours[row])
+        if lag.size:
+            lowest, highest = min(lowest, np.min(lag)), max(highest, np.max(lag))
+    ax.axhline(0.0, color="0.5", linestyle=":", linewidth=0.8, zorder=0)
+    if np.isfinite(lowest):  # room above the points for the legend
+        lowest, highest = min(lowest, 0.0), max(highest, 0.0)
+        span = max(highest - lowest, 1e-12)
+        ax.set_ylim(lowest - 0.05 * span, highest + 0.3 * span)
+        ax.set_xlim(right=ax.get_xlim()[1] + 0.08 * (ax.get_xlim()[1] - ax.get_xlim()[0]))
+    ax.plot([], [], color="0.3", linestyle="none", marker="o", markersize=2,
+            label="records")
+    ax.plot([], [], color="0.3", linewidth=1.0, label="mean over one pass")
+    ax.legend(loc="upper center", fontsize=6.5, ncol=2)
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel(r"core glide / L $-\ H\dot\gamma t/b$ (passes)")
+    ax.set_title(titles[1] + r": glide minus Orowan's $H\dot\gamma t/b$")
+    columns = int(key[0])
+    ax.tick_params(which="both", right=False)
+    secondary = ax.secondary_yaxis("right", functions=(lambda p: p * columns,
+                                                       lambda n: n / columns))
+    secondary.set_ylabel(r"(lattice columns $b$)")
+    # One legend of the rates (the colours of both panels) below the panels.
+    fig.tight_layout(rect=(0, 0.12, 1, 1))
+    fig.legend(rate_handles, rate_labels, loc="lower center",
+               ncol=(len(rate_labels) + 1) // 2 if len(rate_labels) > 4 else len(rate_labels),
+               handlelength=1.5, columnspacing=1.2, bbox_to_anchor=(0.5, 0.0))
+    return fig
+
+
+def orowan_ratio(store, reference):
+    """(a) the measured glide velocity of the core over Orowan's v_d against v_d/v_s, 1 where
+    one dislocation carries all the slip; (b) the median number of dislocation-sized defect
+    clusters, shaded above 1. Open markers: more than one cluster; crosses: numerically invalid.
+    The legend sits below the panels, clear of the points."""
+    table = store.reduced
+    fig, axes = plt.subplots(1, 2, figsize=(DOUBLE_COLUMN, 2.9))
+    titles = (r"(a) measured glide over Orowan's $v_d$", "(b) dislocations per run")
+    if not store.count:
+        for ax, title in zip(axes, titles):
+            no_data(ax, "no reduced shear run", title)
+        return fig
+    if "v_d_measured_over_orowan" not in table or "dislocations" not in table:
+        for ax, title in zip(axes, titles):
+            no_data(ax, "the core glide (v_d_measured_over_orowan,\ndislocations) is not "
+                    "recorded in this store", title)
+        return fig
+    x = table["v_d_over_v_s"]
+    count = table["dislocations"]
+    several = np.isfinite(count) & (count > 1)
+    base = reference.mask(table) & positive(x)
+    legend = {}
+    for ax, y, yerr, title, y_label in (
+            (axes[0], table["v_d_measured_over_orowan"],
+             table.get("v_d_measured_over_orowan_error"), titles[0],
+             r"$|v_d^\mathrm{measured}|\,/\,v_d$"),
+            (axes[1], count, None, titles[1], "dislocations (median count)")):
+        mask = base & np.isfinite(y)
+        if not np.any(mask):
+            no_data(ax, f"no run with a measured value in {reference.label()}", title)
+            continue
+        alpha_handles, size_handles = by_alpha_and_size(ax, table, mask, x, y, yerr=yerr,
+                                                        open_mask=several)
+        for handle in alpha_handles + size_handles:
+            legend.setdefault(handle.get_label(), handle)
+        ax.axhline(1.0, color="0.4", linestyle="--", linewidth=0.8, zorder=0)
+        ax.set_xscale("log")
+        ax.set_xlabel(r"$v_d/v_s$")
+        ax.set_ylabel(y_label)
+        ax.set_title(f"{title}, {reference.label()}")
+    if np.any(base & np.isfinite(count)):
+        ax = axes[1]
+        top = max(np.nanmax(count[base]), 1.0) + 0.7
+        ax.set_ylim(-0.3, top)
+        ax.axhspan(1.5, top, color="0.93", zorder=-1, linewidth=0)
+        ax.text(0.03, 0.97, "more than one (open markers in both panels)",
+                transform=ax.transAxes, va="top", fontsize=7, color="0.4")
+        ax.yaxis.get_major_locator().set_params(integer=True)
+        ax.yaxis.set_minor_locator(NullLocator())
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
+    if legend:
+        # Alpha (and the crosses), then the sizes, in the order by_alpha_and_size gives.
+        fig.legend(handles=list(legend.values()), loc="lower center", ncol=len(legend),
+                   handletextpad=0.2, columnspacing=1.2, bbox_to_anchor=(0.5, 0.0))
     return fig
 
 
@@ -596,6 +935,8 @@ def make_all(store):
         "plateau_fit": lambda: plateau_fit(store, reference),
         "empirical_fit": lambda: empirical_fit(store, reference),
         "configuration": lambda: configuration(store, reference),
+        "core_trajectory": lambda: core_trajectory(store, reference),
+        "orowan_ratio": lambda: orowan_ratio(store, reference),
     } if table is not None else {}
 
 

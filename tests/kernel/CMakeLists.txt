@@ -12,7 +12,8 @@ set(OROWAN_KERNEL_TESTS
   validation_test
   fast_path_test
   checkpoint_restore_test
-  spin_stability_test)
+  spin_stability_test
+  dislocation_core_test)
 
 foreach(test_name IN LISTS OROWAN_KERNEL_TESTS)
   add_executable(${test_name} ${test_name}.cpp)

@@ -13,6 +13,12 @@ add_executable(reduce_tests
 target_link_libraries(reduce_tests PRIVATE orowan_reduce GTest::gtest_main)
 gtest_discover_tests(reduce_tests PROPERTIES LABELS reduce DISCOVERY_TIMEOUT 60)
 
+# The verdict and the measured dislocation on short real shear runs of the kernel.
+add_executable(reduce_sheared_crystal_tests validity_test.cpp dislocation_glide_test.cpp)
+target_link_libraries(reduce_sheared_crystal_tests PRIVATE orowan_reduce GTest::gtest_main)
+target_include_directories(reduce_sheared_crystal_tests PRIVATE ${PROJECT_SOURCE_DIR})
+gtest_discover_tests(reduce_sheared_crystal_tests PROPERTIES LABELS reduce DISCOVERY_TIMEOUT 60)
+
 add_library(orowan_reduce_synthetic_store STATIC synthetic_store.cpp)
 target_link_libraries(orowan_reduce_synthetic_store PUBLIC orowan_reduce)
 add_executable(reduce_store_tests store_reduction_test.cpp mpi_test_main.cpp)

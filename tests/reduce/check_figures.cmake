@@ -5,7 +5,7 @@
 set(figures
   stress_strain shear_stress_vs_rate deficit_vs_rate friction_vs_velocity_ratio
   scaled_deficit_vs_velocity_ratio friction_vs_inertial_number friction_and_damping
-  plateau_fit empirical_fit configuration)
+  plateau_fit empirical_fit configuration core_trajectory orowan_ratio)
 set(missing "")
 foreach(figure ${figures})
   foreach(extension png pdf)

@@ -136,6 +136,9 @@ ReducedRun plateau_run(double rate, double friction, double mu_b, double error, 
   run.mu_b_error = error;
   run.mu_b_error_reliable = true;
   run.single_dislocation = single;
+  // As fit_reduced_runs marks it: a valid run, in the regime when it has one dislocation.
+  run.numerically_valid = run.fit_candidate = true;
+  run.in_regime = single;
   return run;
 }
 
