@@ -178,9 +178,10 @@ void print_time_steps(const engine::Campaign& campaign, const engine::RunPlan& p
   engine::Campaign fixed = campaign;
   fixed.time_step.policy = engine::TimeStepPolicy::fixed;
   const double fixed_cost = total_cost(engine::plan_runs(fixed));
-  fmt::print("time step:       policy stable, safety {}: every run at dt <= {:.3g} s and <= {} x "
-             "its stability bounds (kernel/stability.hpp)\n",
-             campaign.time_step.safety, campaign.time_step.max, campaign.time_step.safety);
+  fmt::print(
+      "time step:       policy stable, safety {}: every run at dt <= {:.3g} s and <= {} x "
+      "its stability bounds (kernel/stability.hpp)\n",
+      campaign.time_step.safety, campaign.time_step.max, campaign.time_step.safety);
   if (groups.empty()) {
     fmt::print("                 every run takes the largest step, {:.3g} s\n",
                campaign.time_step.max);
@@ -191,9 +192,10 @@ void print_time_steps(const engine::Campaign& campaign, const engine::RunPlan& p
                alpha, restitution, frictional ? " mu_p > 0" : "", count, dt,
                dt / campaign.time_step.max);
   }
-  fmt::print("                 cost of the policy: {:.4g} core-hours against {:.4g} at the fixed "
-             "step (x {:.3f})\n",
-             total_cost(plan) / 3600.0, fixed_cost / 3600.0, total_cost(plan) / fixed_cost);
+  fmt::print(
+      "                 cost of the policy: {:.4g} core-hours against {:.4g} at the fixed "
+      "step (x {:.3f})\n",
+      total_cost(plan) / 3600.0, fixed_cost / 3600.0, total_cost(plan) / fixed_cost);
 }
 
 void print_plan(const PlanOptions& options, const engine::Campaign& campaign,

@@ -8,8 +8,10 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -94,6 +96,21 @@ int show_status(const StatusOptions& options) {
               : static_cast<double>(particles[r]) * static_cast<double>(records[r].steps_done);
   }
   const double fraction = total > 0.0 ? finished / total : 0.0;
+
+  // The validity verdict of the reduced runs, if `orowan reduce` has written /results/reduced.
+  struct Verdict {
+    bool valid = false;
+    std::string reason;
+  };
+  std::map<std::int64_t, Verdict> verdicts;  // run row -> verdict
+  if (hdf5::exists(file, "/results/reduced/numerically_valid")) {
+    const auto run_row = hdf5::read_vector<std::int64_t>(file, "/results/reduced/run_row");
+    const auto valid = hdf5::read_vector<std::int8_t>(file, "/results/reduced/numerically_valid");
+    const std::vector<std::string> reasons =
+        hdf5::Dataset::open(file, "/results/reduced/validity_reason").read_strings();
+    for (std::size_t k = 0; k < run_row.size(); ++k)
+      verdicts[run_row[k]] = {valid.at(k) != 0, reasons.at(k)};
+  }
   fmt::print("store     {}\n", options.store_path);
   fmt::print("campaign  '{}' (hash {}), {}\n", store.campaign_name(), store.campaign_hash(),
              campaign_line);
@@ -101,11 +118,20 @@ int show_status(const StatusOptions& options) {
              counts[2], counts[1], running ? "running" : "interrupted", counts[0], counts[3]);
   fmt::print("progress  {} {:.1f}% of {:.3g} particle-steps\n", bar(fraction), 100.0 * fraction,
              total);
+  if (!verdicts.empty()) {
+    const auto valid = std::count_if(verdicts.begin(), verdicts.end(),
+                                     [](const auto& entry) { return entry.second.valid; });
+    fmt::print(
+        "verdict   {} reduced shear runs: {} numerically valid, {} flagged (orowan reduce; "
+        "docs/reduce.md)\n",
+        verdicts.size(), valid, verdicts.size() - static_cast<std::size_t>(valid));
+  }
   if (options.summary_only) return done;
 
-  fmt::print("\n{:>5}  {:16}  {:10}  {:>4} {:>4} {:>5} {:>4} {:>8} {:>7}  {:11}  {:>21} {:>6}\n",
-             "row", "id", "kind", "N_x", "N_y", "alpha", "e", "rate", "mu_p", "status", "steps",
-             "%");
+  fmt::print(
+      "\n{:>5}  {:16}  {:10}  {:>4} {:>4} {:>5} {:>4} {:>8} {:>7}  {:11}  {:>21} {:>6}  {}\n",
+      "row", "id", "kind", "N_x", "N_y", "alpha", "e", "rate", "mu_p", "status", "steps", "%",
+      verdicts.empty() ? "" : "valid");
   for (std::size_t r = 0; r < records.size(); ++r) {
     const engine::RunRecord& record = records[r];
     if (options.failed_only && record.status != RunStatus::failed) continue;
@@ -115,8 +141,12 @@ int show_status(const StatusOptions& options) {
         ended && record.status == RunStatus::done
             ? 100.0
             : 100.0 * static_cast<double>(record.steps_done) / static_cast<double>(steps[r]);
+    const auto verdict = verdicts.find(static_cast<std::int64_t>(r));
+    const std::string valid_column =
+        verdict == verdicts.end() ? "" : (verdict->second.valid ? "yes" : "NO");
     fmt::print(
-        "{:>5}  {:16}  {:10}  {:>4} {:>4} {:>5} {:>4} {:>8} {:>7}  {:11}  {:>10}/{:<10} {:>6.1f}\n",
+        "{:>5}  {:16}  {:10}  {:>4} {:>4} {:>5} {:>4} {:>8} {:>7}  {:11}  {:>10}/{:<10} {:>6.1f}  "
+        "{}\n",
         r, ids[r], shear ? "shear" : "relaxation", cells_x[r], rows[r], alpha[r], restitution[r],
         shear ? fmt::format("{:g}", shear_rate[r]) : "-",
         shear ? fmt::format("{:g}", friction[r]) : "-",
@@ -124,7 +154,10 @@ int show_status(const StatusOptions& options) {
         record.status == RunStatus::done && record.stop_reason == "converged"
             ? "converged"
             : status_name(record.status, running),
-        record.steps_done, steps[r], percent);
+        record.steps_done, steps[r], percent, valid_column);
+    if (verdict != verdicts.end() && !verdict->second.valid) {
+      fmt::print("       flagged: {}\n", verdict->second.reason);
+    }
     if (record.status == RunStatus::failed) {
       fmt::print("       failed{}: {}\n",
                  record.failure_step >= 0 ? fmt::format(" at step {}", record.failure_step) : "",

@@ -14,22 +14,22 @@
 namespace orowan::kernel {
 
 struct Observables {
-  long step = 0;                 // steps since the start of the phase
-  double time = 0.0;             // step dt [s]
-  double strain = 0.0;           // shear_rate t (0 outside the shear phase)
-  double sigma_xx = 0.0;         // [Pa]
-  double sigma_yy = 0.0;         // [Pa]
-  double sigma_xy = 0.0;         // [Pa], from r_x F_y
-  double sigma_yx = 0.0;         // [Pa], from r_y F_x (differs from sigma_xy with friction)
-  double coordination = 0.0;     // Z
+  long step = 0;                      // steps since the start of the phase
+  double time = 0.0;                  // step dt [s]
+  double strain = 0.0;                // shear_rate t (0 outside the shear phase)
+  double sigma_xx = 0.0;              // [Pa]
+  double sigma_yy = 0.0;              // [Pa]
+  double sigma_xy = 0.0;              // [Pa], from r_x F_y
+  double sigma_yx = 0.0;              // [Pa], from r_y F_x (differs from sigma_xy with friction)
+  double coordination = 0.0;          // Z
   double coordination_deficit = 0.0;  // N (6 - Z)
-  double kinetic_energy = 0.0;   // translational + rotational, mobile particles [J]
+  double kinetic_energy = 0.0;        // translational + rotational, mobile particles [J]
   double rotational_kinetic_energy = 0.0;  // (1/2) I omega^2 summed, mobile particles [J]
-  double elastic_energy = 0.0;   // (2/5) k_n xi^{5/2} over all touching pairs [J]
-  double wall_force_x = 0.0;     // total contact force on the top wall [N]
-  double wall_force_y = 0.0;     // [N]
+  double elastic_energy = 0.0;             // (2/5) k_n xi^{5/2} over all touching pairs [J]
+  double wall_force_x = 0.0;               // total contact force on the top wall [N]
+  double wall_force_y = 0.0;               // [N]
   double wall_displacement = 0.0;  // x displacement of the top wall since the phase began [m]
-  double max_overlap = 0.0;      // largest xi [m]
+  double max_overlap = 0.0;        // largest xi [m]
   // The dislocation core (dislocation_core.hpp): clusters of mobile particles with Z != 6.
   double dislocation_count = 0.0;  // clusters of at least the minimum dislocation size
   double core_size = 0.0;          // particles in the largest cluster (0: a perfect crystal)

@@ -330,9 +330,9 @@ void Simulation::finish_observables() {
 
 long Simulation::core_sampling_interval() const {
   if (wall_.protocol != WallProtocol::shear || shear_rate_ <= 0.0) return 0;
-  // L/8 at v_d = L shear_rate H / b takes b / (8 shear_rate H).
+  // L/4 at v_d = L shear_rate H / b takes b / (4 shear_rate H).
   const double b = (1.0 - scene_.shape.alpha) * scene_.material.diameter;
-  const double steps = b / (8.0 * shear_rate_ * box_.height * scene_.time_step);
+  const double steps = b / (4.0 * shear_rate_ * box_.height * scene_.time_step);
   return std::max(1L, static_cast<long>(std::floor(steps)));
 }
 

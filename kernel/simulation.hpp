@@ -76,8 +76,10 @@ class Simulation {
   // Touching neighbours of every particle (walls included), e.g. to picture the dislocation.
   std::vector<int> contact_numbers() const;
   // Steps between two samples of the dislocation core outside recording steps: the core,
-  // gliding at the Orowan velocity v_d = L v_w / b, moves at most L/8 between samples, so the
-  // tracker unwraps it without aliasing even at 4 v_d (0 outside shear: records only).
+  // gliding at the Orowan velocity v_d = L v_w / b, moves at most L/4 between samples, so the
+  // tracker unwraps it without aliasing up to twice v_d (0 outside shear: records only). L/4
+  // rather than less: a sample costs about one step, and at the demo's fastest rate L/8 made
+  // the samples 2.2% of a run (bench/core_tracking.cpp), L/4 1.3%.
   long core_sampling_interval() const;
   DislocationFinder& dislocation_finder() { return dislocation_finder_; }
 

@@ -23,8 +23,8 @@ DislocationGlide measure_glide(const ShearRun& run, const ShearSeries& series, s
     time.push_back(series.strain[k] / run.shear_rate);
     x.push_back(series.core_x[k]);
   }
-  if (!counts.empty() && std::all_of(counts.begin(), counts.end(),
-                                     [](double c) { return std::isfinite(c); })) {
+  if (!counts.empty() &&
+      std::all_of(counts.begin(), counts.end(), [](double c) { return std::isfinite(c); })) {
     std::nth_element(counts.begin(), counts.begin() + counts.size() / 2, counts.end());
     glide.dislocations = counts[counts.size() / 2];
   } else {
@@ -75,8 +75,8 @@ DislocationGlide measure_glide(const ShearRun& run, const ShearSeries& series, s
   }
   glide.passes = (last_x - first_x - wall_speed * (last_t - first_t)) / run.length;
 
-  const double tolerance = std::max(thresholds.error_multiple * glide.v_d_measured_over_orowan_error,
-                                    thresholds.ratio_tolerance);
+  const double tolerance = std::max(
+      thresholds.error_multiple * glide.v_d_measured_over_orowan_error, thresholds.ratio_tolerance);
   glide.measured_single_dislocation =
       glide.dislocations == 1.0 && std::abs(glide.v_d_measured_over_orowan - 1.0) <= tolerance;
   return glide;

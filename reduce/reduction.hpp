@@ -37,8 +37,8 @@ struct Reduction {
   ReductionOptions options;
   StoreRunCounts counts;
   std::vector<ReducedRun> runs;
-  std::size_t invalid = 0;       // runs whose validity verdict failed
-  std::size_t left_out = 0;      // of which left out of the fits (0 with include_invalid)
+  std::size_t invalid = 0;   // runs whose validity verdict failed
+  std::size_t left_out = 0;  // of which left out of the fits (0 with include_invalid)
   RegimeAgreement regime_agreement;
   PlateauFit plateau;  // over options.plateau
   std::vector<PlateauFit> plateau_by_size_and_restitution;

@@ -94,9 +94,9 @@ void append_validity(std::string& text, const Reduction& reduction, std::size_t 
       text += "  ... more in the CSV file (column validity_reason)\n";
       break;
     }
-    text += fmt::format("  ({},{}) alpha {} rate {:g} mu_p {:g} e {:g}: {}\n", run.cells_x,
-                        run.rows, run.alpha, run.shear_rate, run.friction, run.restitution,
-                        run.validity_reason);
+    text +=
+        fmt::format("  ({},{}) alpha {} rate {:g} mu_p {:g} e {:g}: {}\n", run.cells_x, run.rows,
+                    run.alpha, run.shear_rate, run.friction, run.restitution, run.validity_reason);
   }
 }
 
@@ -106,8 +106,8 @@ void append_glide(std::string& text, const Reduction& reduction, std::size_t max
       "\nMeasured dislocation against Orowan's relation v_d = L H shear_rate / b "
       "(v_d_measured: glide of the core relative to the upper half)\n");
   text += fmt::format("{:>9} {:>5} {:>7} {:>6} {:>5} {:>9} {:>22} {:>5} {:>9} {:>9} {:>6}\n",
-                      "size", "alpha", "rate", "mu_p", "e", "v_d/v_s", "v_d_measured/v_d",
-                      "disl", "passes", "measured", "proxy");
+                      "size", "alpha", "rate", "mu_p", "e", "v_d/v_s", "v_d_measured/v_d", "disl",
+                      "passes", "measured", "proxy");
   std::size_t shown = 0;
   for (const ReducedRun& run : runs) {
     if (shown++ == max_rows) {

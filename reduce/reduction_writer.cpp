@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -36,9 +37,12 @@ void write_column(const hdf5::Group& group, const ReducedColumn& column,
       [&](auto member) {
         using Member = std::remove_cvref_t<decltype(runs.front().*member)>;
         if constexpr (std::is_same_v<Member, std::string>) {
-          const hdf5::Dataset dataset =
-              hdf5::create_string_column(group, name, runs.size(), engine::store_layout::id_width);
-          if (!runs.empty()) dataset.write_strings(0, values_of(runs, member));
+          // Fixed-length strings as wide as the longest value (ids: 16; validity reasons: long).
+          const std::vector<std::string> values = values_of(runs, member);
+          std::size_t width = engine::store_layout::id_width;
+          for (const std::string& value : values) width = std::max(width, value.size());
+          const hdf5::Dataset dataset = hdf5::create_string_column(group, name, runs.size(), width);
+          if (!runs.empty()) dataset.write_strings(0, values);
         } else if constexpr (std::is_same_v<Member, bool>) {
           std::vector<std::int8_t> flags;
           for (const ReducedRun& run : runs) flags.push_back(run.*member ? 1 : 0);
@@ -106,12 +110,16 @@ void write_fit_attributes(const hdf5::Group& group, const Reduction& reduction) 
   write_collapse("collapse_inertial_number", reduction.collapse_inertial);
 }
 
-// CSV field: numbers with full precision (round-trip), strings as they are (run ids are hex).
+// CSV field: numbers with full precision (round-trip); strings as they are unless they hold a
+// comma or a quote, which are quoted as RFC 4180 says (validity reasons do).
 template <class T>
 std::string csv_field(const T& value) {
-  if constexpr (std::is_same_v<T, std::string>)
-    return value;
-  else if constexpr (std::is_same_v<T, bool>)
+  if constexpr (std::is_same_v<T, std::string>) {
+    if (value.find_first_of(",\"\n") == std::string::npos) return value;
+    std::string quoted = "\"";
+    for (const char c : value) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return quoted + "\"";
+  } else if constexpr (std::is_same_v<T, bool>)
     return value ? "1" : "0";
   else
     return fmt::format("{}", value);

@@ -31,16 +31,16 @@ struct ShearRun {
 // The recorded series the reducer uses, each of the run's series_length records.
 struct ShearSeries {
   std::vector<double> strain;
-  std::vector<double> sigma_xx;              // [Pa], compressive positive
-  std::vector<double> sigma_yy;              // [Pa]
-  std::vector<double> sigma_xy;              // [Pa], from r_x F_y
-  std::vector<double> coordination_deficit;  // N (6 - Z)
-  std::vector<double> sigma_yx;              // [Pa], from r_y F_x
-  std::vector<double> wall_force_x;          // contact force on the top wall [N]
-  std::vector<double> kinetic_energy;        // translational + rotational [J]
+  std::vector<double> sigma_xx;                   // [Pa], compressive positive
+  std::vector<double> sigma_yy;                   // [Pa]
+  std::vector<double> sigma_xy;                   // [Pa], from r_x F_y
+  std::vector<double> coordination_deficit;       // N (6 - Z)
+  std::vector<double> sigma_yx;                   // [Pa], from r_y F_x
+  std::vector<double> wall_force_x;               // contact force on the top wall [N]
+  std::vector<double> kinetic_energy;             // translational + rotational [J]
   std::vector<double> rotational_kinetic_energy;  // [J]
-  std::vector<double> dislocation_count;     // clusters of defects large enough to be cores
-  std::vector<double> core_x;                // unwrapped x of the largest cluster [m] (NaN: none)
+  std::vector<double> dislocation_count;          // clusters of defects large enough to be cores
+  std::vector<double> core_x;  // unwrapped x of the largest cluster [m] (NaN: none)
 };
 
 }  // namespace orowan::reduce

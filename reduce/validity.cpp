@@ -51,8 +51,9 @@ Validity assess_validity(const ShearRun& run, const ShearSeries& series, std::si
   if (!all_finite(yx) || !all_finite(fx) || !all_finite(rotational) || !all_finite(kinetic)) {
     validity.mu_b_wall = validity.wall_mismatch = validity.stress_asymmetry = nan;
     validity.rotational_energy_fraction = nan;
-    validity.validity_reason = "not measured (the store lacks sigma_yx, wall_force_x or the "
-                               "rotational kinetic energy: written before they were recorded)";
+    validity.validity_reason =
+        "not measured (the store lacks sigma_yx, wall_force_x or the "
+        "rotational kinetic energy: written before they were recorded)";
     return validity;
   }
 
@@ -84,8 +85,8 @@ Validity assess_validity(const ShearRun& run, const ShearSeries& series, std::si
 
   // A consistency measure passes when it is within its noise or small against mu_b.
   const auto passes = [&](const SteadyValue& value, double relative, double absolute) {
-    const double tolerance = std::max(
-        {thresholds.error_multiple * value.error, relative * std::abs(mu_b), absolute});
+    const double tolerance =
+        std::max({thresholds.error_multiple * value.error, relative * std::abs(mu_b), absolute});
     return std::abs(value.mean) <= tolerance;
   };
   std::string reasons;

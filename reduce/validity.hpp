@@ -36,11 +36,11 @@ namespace orowan::reduce {
 // over the window), |stress_asymmetry| / |mu_b| = 1.7e-4 and a rotational share of 0.055; above
 // the spin bound the audit measured up to 0.18 (1.2 mu_b), 0.58 (1.9 mu_b) and 0.72.
 struct ValidityThresholds {
-  double error_multiple = 5.0;          // a measure within this many standard errors passes
-  double mismatch_relative = 0.1;       // ... or |wall_mismatch| within this fraction of |mu_b|
-  double mismatch_absolute = 2e-4;      // ... or below this (mu_b of the frictionless plateau)
-  double asymmetry_relative = 0.01;     // |stress_asymmetry| within this fraction of |mu_b|
-  double asymmetry_absolute = 2e-5;     // ... or below this
+  double error_multiple = 5.0;       // a measure within this many standard errors passes
+  double mismatch_relative = 0.1;    // ... or |wall_mismatch| within this fraction of |mu_b|
+  double mismatch_absolute = 2e-4;   // ... or below this (mu_b of the frictionless plateau)
+  double asymmetry_relative = 0.01;  // |stress_asymmetry| within this fraction of |mu_b|
+  double asymmetry_absolute = 2e-5;  // ... or below this
   double max_rotational_energy_fraction = 0.25;
   double max_time_step_over_spin_bound = 1.0;
 };

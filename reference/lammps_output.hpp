@@ -19,10 +19,10 @@ struct LammpsSnapshot {
 // The mobile-group observables of one step (the same definitions as kernel/observables.hpp).
 struct LammpsObservables {
   long step = 0;
-  double sigma_xx = 0.0;     // [Pa]
-  double sigma_yy = 0.0;     // [Pa]
-  double sigma_xy = 0.0;     // [Pa], from r_x F_y (LAMMPS' xy virial component)
-  long mobile_contacts = 0;  // contacts of mobile atoms: Z = mobile_contacts / N
+  double sigma_xx = 0.0;              // [Pa]
+  double sigma_yy = 0.0;              // [Pa]
+  double sigma_xy = 0.0;              // [Pa], from r_x F_y (LAMMPS' xy virial component)
+  long mobile_contacts = 0;           // contacts of mobile atoms: Z = mobile_contacts / N
   double wall_force_x = 0.0;          // contact force on the top wall [N]
   double translational_energy = 0.0;  // mobile atoms (LAMMPS compute ke) [J]
   double rotational_energy = 0.0;     // mobile atoms (compute erotate/sphere) [J]

@@ -270,11 +270,12 @@ TimeStep read_time_step(const YamlFields& fields, const YAML::Node& node) {
   }
   fields.require_keys(node, "time_step", time_step_keys);
   time_step.max = fields.number(node["max"], "time_step.max", positive_time_step);
-  const std::string policy = fields.text(
-      node["policy"], "time_step.policy", [](const std::string& value) -> std::optional<std::string> {
-        if (value == "fixed" || value == "stable") return std::nullopt;
-        return "must be fixed or stable";
-      });
+  const std::string policy =
+      fields.text(node["policy"], "time_step.policy",
+                  [](const std::string& value) -> std::optional<std::string> {
+                    if (value == "fixed" || value == "stable") return std::nullopt;
+                    return "must be fixed or stable";
+                  });
   time_step.policy = policy == "stable" ? TimeStepPolicy::stable : TimeStepPolicy::fixed;
   if (node["safety"]) {
     time_step.safety =
@@ -285,7 +286,8 @@ TimeStep read_time_step(const YamlFields& fields, const YAML::Node& node) {
 
 std::vector<double> all_alpha(const Campaign& campaign) {
   std::vector<double> alpha;
-  for (const Grid& grid : campaign.grids) alpha.insert(alpha.end(), grid.alpha.begin(), grid.alpha.end());
+  for (const Grid& grid : campaign.grids)
+    alpha.insert(alpha.end(), grid.alpha.begin(), grid.alpha.end());
   return alpha;
 }
 
@@ -317,13 +319,13 @@ void check_scenes(const YamlFields& fields, const YAML::Node& node, const Campai
           scene.shape = {size[0], size[1], alpha};
           scene.restitution = restitution;
           scene.time_step = campaign.time_step.max;
-          const bool skip_bound = allow_unstable_time_step ||
-                                  campaign.time_step.policy == TimeStepPolicy::stable;
+          const bool skip_bound =
+              allow_unstable_time_step || campaign.time_step.policy == TimeStepPolicy::stable;
           if (const auto expected =
                   kernel_expectation([&] { kernel::validate(scene, skip_bound); })) {
             fields.fail(node, "grid",
-                        fmt::format("the scene N_x = {}, N_y = {}, alpha = {}, e = {}: {}",
-                                    size[0], size[1], alpha, restitution, *expected));
+                        fmt::format("the scene N_x = {}, N_y = {}, alpha = {}, e = {}: {}", size[0],
+                                    size[1], alpha, restitution, *expected));
           }
         }
       }

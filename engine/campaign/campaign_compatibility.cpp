@@ -128,7 +128,8 @@ CampaignComparison compare_campaigns(const Campaign& stored, const Campaign& req
     lists.emplace_back(key + ".restitution", compare_list(a.restitution, b.restitution));
   }
   for (std::size_t g = stored.grids.size(); g < requested.grids.size(); ++g) {
-    lists.emplace_back(fmt::format("grid[{}]", g), ListChange{.missing = "", .added = "a new grid"});
+    lists.emplace_back(fmt::format("grid[{}]", g),
+                       ListChange{.missing = "", .added = "a new grid"});
   }
   std::string added;
   for (const auto& [key, change] : lists) {

@@ -8,18 +8,15 @@
 #include <array>
 #include <map>
 #include <set>
-#include <tuple>
 #include <stdexcept>
+#include <tuple>
 
 #include "engine/campaign/cost_model.hpp"
 #include "engine/campaign/run_identity.hpp"
 #include "engine/campaign/run_timing.hpp"
 
 namespace orowan::engine {
-namespace {
-
-
-}  // namespace
+namespace {}  // namespace
 
 RunPlan plan_runs(const Campaign& campaign) {
   // Every shear run of every grid, each once, ordered by its relaxation's (size, alpha, e,

@@ -11,8 +11,8 @@ double target_time_step(const Campaign& campaign, const kernel::Scene& scene, do
   const TimeStep& time_step = campaign.time_step;
   if (time_step.policy == TimeStepPolicy::fixed) return time_step.max;
   const double alpha = scene.shape.alpha;
-  double target =
-      std::min(time_step.max, time_step.safety * kernel::max_stable_time_step(campaign.material, alpha));
+  double target = std::min(
+      time_step.max, time_step.safety * kernel::max_stable_time_step(campaign.material, alpha));
   if (friction > 0.0) {
     target = std::min(target, time_step.safety * kernel::max_stable_spin_time_step(
                                                      campaign.material, alpha, scene.restitution));
@@ -27,8 +27,8 @@ RunTiming run_timing(const Campaign& campaign, const kernel::Scene& scene, doubl
   if (target >= max) return timing;
 
   const Protocol& written = campaign.protocol;
-  const long record_interval = static_cast<long>(
-      std::ceil(static_cast<double>(written.record_interval) * max / target));
+  const long record_interval =
+      static_cast<long>(std::ceil(static_cast<double>(written.record_interval) * max / target));
   const double factor =
       static_cast<double>(record_interval) / static_cast<double>(written.record_interval);
   const auto scaled = [factor](long steps) {
@@ -43,8 +43,8 @@ RunTiming run_timing(const Campaign& campaign, const kernel::Scene& scene, doubl
     protocol.adaptive_stop->check_interval =
         written.adaptive_stop->check_interval / written.record_interval * record_interval;
   }
-  timing.time_step = max * static_cast<double>(written.record_interval) /
-                     static_cast<double>(record_interval);
+  timing.time_step =
+      max * static_cast<double>(written.record_interval) / static_cast<double>(record_interval);
   return timing;
 }
 

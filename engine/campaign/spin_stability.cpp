@@ -6,7 +6,6 @@
 #include <tuple>
 
 #include "engine/campaign/run_plan.hpp"
-
 #include "kernel/stability.hpp"
 
 namespace orowan::engine {

@@ -38,8 +38,8 @@ TEST(RunPlan, PaperCampaignIsTheIssuesGrid) {
   const std::vector<std::array<int, 2>> sizes = {{100, 40}, {200, 40}, {400, 40}, {100, 80}};
   EXPECT_EQ(paper.grids[0].sizes, sizes);
   EXPECT_EQ(paper.grids[0].alpha, (std::vector<double>{0.03, 0.05, 0.07, 0.09}));
-  EXPECT_EQ(paper.grids[0].shear_rate, (std::vector<double>{0.003, 0.005, 0.01, 0.02, 0.03, 0.05, 0.1,
-                                                        0.2, 0.3, 0.5, 1, 2, 3}));
+  EXPECT_EQ(paper.grids[0].shear_rate, (std::vector<double>{0.003, 0.005, 0.01, 0.02, 0.03, 0.05,
+                                                            0.1, 0.2, 0.3, 0.5, 1, 2, 3}));
   EXPECT_EQ(paper.grids[0].friction, (std::vector<double>{0, 1e-4, 1e-3, 1e-2, 0.1, 0.3}));
   EXPECT_EQ(paper.grids[0].restitution, (std::vector<double>{0.2, 0.4, 0.6, 0.8}));
   EXPECT_EQ(paper.time_step.max, 8.9e-6);

@@ -45,8 +45,8 @@ TEST(TimeStepPolicy, FixedPolicyKeepsEveryRunAtTheCampaignStep) {
     EXPECT_EQ(run.record_interval, campaign.protocol.record_interval);
   }
   // The same campaign written as a map with policy fixed is the same plan.
-  const Campaign as_map = parse(campaign_with_time_step(
-      {"time_step:", "  max: 8.9e-6", "  policy: fixed"}));
+  const Campaign as_map =
+      parse(campaign_with_time_step({"time_step:", "  max: 8.9e-6", "  policy: fixed"}));
   const RunPlan a = plan_runs(campaign), b = plan_runs(as_map);
   ASSERT_EQ(a.runs.size(), b.runs.size());
   for (std::size_t i = 0; i < a.runs.size(); ++i) EXPECT_EQ(a.runs[i].id, b.runs[i].id);
@@ -105,8 +105,8 @@ TEST(TimeStepPolicy, RelaxationIsSharedOnlyByRunsAtItsTimeStep) {
 }
 
 TEST(TimeStepPolicy, BadPolicyNamesTheKey) {
-  const std::string message = error_of(campaign_with_time_step(
-      {"time_step:", "  max: 8.9e-6", "  policy: adaptive"}));
+  const std::string message =
+      error_of(campaign_with_time_step({"time_step:", "  max: 8.9e-6", "  policy: adaptive"}));
   EXPECT_NE(message.find("test.yaml:10:"), std::string::npos) << message;
   EXPECT_NE(message.find("time_step.policy"), std::string::npos) << message;
   EXPECT_NE(message.find("fixed or stable"), std::string::npos) << message;
@@ -119,11 +119,10 @@ TEST(TimeStepPolicy, BadPolicyNamesTheKey) {
 TEST(SeveralGrids, RunsAreTheUnionOfTheProducts) {
   const std::vector<std::string> base = valid_lines();
   std::vector<std::string> lines(base.begin(), base.begin() + 13);
-  for (const char* line :
-       {"grid:", "  - sizes: [[20, 8]]", "    alpha: [0.05]", "    shear_rate: [1, 10]",
-        "    friction: [0]", "    restitution: [0.4]", "  - sizes: [[20, 8]]",
-        "    alpha: [0.05, 0.07]", "    shear_rate: [1]", "    friction: [0, 0.1]",
-        "    restitution: [0.4]"})
+  for (const char* line : {"grid:", "  - sizes: [[20, 8]]", "    alpha: [0.05]",
+                           "    shear_rate: [1, 10]", "    friction: [0]", "    restitution: [0.4]",
+                           "  - sizes: [[20, 8]]", "    alpha: [0.05, 0.07]", "    shear_rate: [1]",
+                           "    friction: [0, 0.1]", "    restitution: [0.4]"})
     lines.push_back(line);
   const Campaign campaign = parse(join(lines));
   ASSERT_EQ(campaign.grids.size(), 2u);

@@ -12,13 +12,13 @@
 //    dislocation size 6, so no dislocation.
 // Centres are compared with the closed-form mean of the chosen particles to 1e-12 b.
 
+#include "kernel/dislocation_core.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 #include <vector>
-
-#include "kernel/dislocation_core.hpp"
 
 namespace orowan::kernel::test {
 namespace {

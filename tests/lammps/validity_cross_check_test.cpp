@@ -77,7 +77,8 @@ reduce::Validity lammps_verdict(double time_step_fraction, long steps, long inte
       reduce::assess_validity(run, series, begin, -ratio.mean, scene.material);
   ::testing::Test::RecordProperty("mu_b", fmt::format("{:.4g}", -ratio.mean));
   ::testing::Test::RecordProperty("mu_b_wall", fmt::format("{:.4g}", v.mu_b_wall));
-  ::testing::Test::RecordProperty("rotational_energy_fraction", fmt::format("{:.3g}", v.rotational_energy_fraction));
+  ::testing::Test::RecordProperty("rotational_energy_fraction",
+                                  fmt::format("{:.3g}", v.rotational_energy_fraction));
   std::printf("LAMMPS dt = %.3g x 8.9e-6 s: mu_b %.4g, mu_b_wall %.4g, rotational share %.3g: %s\n",
               time_step_fraction, -ratio.mean, v.mu_b_wall, v.rotational_energy_fraction,
               v.validity_reason.empty() ? "valid" : v.validity_reason.c_str());

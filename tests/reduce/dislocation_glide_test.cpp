@@ -8,11 +8,12 @@
 // window. Where the crystal breaks down (the fastest demo rates) the count exceeds 1 or the
 // ratio leaves 1.
 
+#include "reduce/dislocation_glide.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "reduce/dislocation_glide.hpp"
 #include "reduce/steady_value.hpp"
 #include "tests/reduce/sheared_crystal.hpp"
 
@@ -51,7 +52,8 @@ TEST(DislocationGlide, SingleDislocationGlidesAtTheOrowanVelocity) {
 }
 
 TEST(DislocationGlide, BreakdownAtTheFastestDemoRateIsSeen) {
-  const ShearedCrystal crystal = shear_crystal(demo_scene(50, 0.03), {20.0, 0.0}, 30000, 40000, 200);
+  const ShearedCrystal crystal =
+      shear_crystal(demo_scene(50, 0.03), {20.0, 0.0}, 30000, 40000, 200);
   ASSERT_FALSE(crystal.failed);
   const DislocationGlide g = glide_of(crystal);
   EXPECT_TRUE(g.dislocations > 1.0 || std::abs(g.v_d_measured_over_orowan - 1.0) > 0.03);

@@ -39,7 +39,8 @@ inline ShearedCrystal shear_crystal(const kernel::Scene& scene, kernel::ShearSet
                      [&](const kernel::Observables& o) { recorded.append(o); });
   ShearedCrystal result;
   result.failed = simulation.failure().has_value();
-  const kernel::BicrystalGeometry geometry = kernel::bicrystal_geometry(scene.shape, scene.material);
+  const kernel::BicrystalGeometry geometry =
+      kernel::bicrystal_geometry(scene.shape, scene.material);
   ShearRun& run = result.run;
   run.cells_x = scene.shape.cells_x;
   run.rows = scene.shape.rows;

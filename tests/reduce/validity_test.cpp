@@ -11,12 +11,13 @@
 // Scenes: (50,20), 30000 relaxation steps, 1.6e5 shear steps at rate 1 /s (strain 1.4), the
 // second half averaged; each run takes a few seconds.
 
+#include "reduce/validity.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "reduce/steady_value.hpp"
-#include "reduce/validity.hpp"
 #include "tests/reduce/sheared_crystal.hpp"
 
 namespace orowan::reduce::test {
@@ -33,12 +34,13 @@ kernel::Scene scene_of(double alpha, double restitution, double time_step) {
 Validity verdict_of(const ShearedCrystal& crystal) {
   const std::size_t begin = steady_window_begin(crystal.series.sigma_yy.size(), 0.5);
   const SteadyValue ratio = steady_ratio(crystal.series.sigma_xy, crystal.series.sigma_yy, 0.5);
-  const Validity v = assess_validity(crystal.run, crystal.series, begin, -ratio.mean,
-                                     kernel::Material{});
-  std::printf("mu_b %.4g wall %.4g mismatch %.3g +- %.2g asym %.3g +- %.2g rot %.3g dt/dt_spin %.3f: %s\n",
-              -ratio.mean, v.mu_b_wall, v.wall_mismatch, v.wall_mismatch_error, v.stress_asymmetry,
-              v.stress_asymmetry_error, v.rotational_energy_fraction, v.time_step_over_spin_bound,
-              v.validity_reason.c_str());
+  const Validity v =
+      assess_validity(crystal.run, crystal.series, begin, -ratio.mean, kernel::Material{});
+  std::printf(
+      "mu_b %.4g wall %.4g mismatch %.3g +- %.2g asym %.3g +- %.2g rot %.3g dt/dt_spin %.3f: %s\n",
+      -ratio.mean, v.mu_b_wall, v.wall_mismatch, v.wall_mismatch_error, v.stress_asymmetry,
+      v.stress_asymmetry_error, v.rotational_energy_fraction, v.time_step_over_spin_bound,
+      v.validity_reason.c_str());
   return v;
 }
 
