@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
       "A serial Hertz-Mindlin DEM kernel equivalent to LAMMPS pair_style granular, farmed\n"
       "over MPI into one parallel HDF5 store, and the reduction to the study's figures."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", OROWAN_VERSION);
+  app.set_version_flag("--version", std::string(OROWAN_VERSION) + " (git " + OROWAN_GIT_COMMIT + ")");
   int exit_code = orowan::app::done;
   orowan::app::add_simulate_command(app, exit_code);
   orowan::app::add_plan_command(app, exit_code);

@@ -5,6 +5,15 @@ target_include_directories(orowan_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. $
 target_compile_definitions(orowan_engine PUBLIC ${HDF5_C_DEFINITIONS})
 target_link_libraries(orowan_engine PUBLIC orowan_kernel MPI::MPI_C ${HDF5_C_LIBRARIES} yaml-cpp
                       spdlog::spdlog orowan_statistics)
+# The git commit of the source tree at configure time ("unknown" outside a git checkout), for
+# /provenance and `orowan --version`; "-dirty" marks uncommitted changes.
+execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} describe --always --dirty --abbrev=12
+                OUTPUT_VARIABLE OROWAN_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET RESULT_VARIABLE OROWAN_GIT_RESULT)
+if(NOT OROWAN_GIT_RESULT EQUAL 0 OR OROWAN_GIT_COMMIT STREQUAL "")
+  set(OROWAN_GIT_COMMIT unknown)
+endif()
+target_compile_definitions(orowan_engine PUBLIC OROWAN_GIT_COMMIT="${OROWAN_GIT_COMMIT}")
 target_compile_definitions(orowan_engine PUBLIC OROWAN_VERSION="${PROJECT_VERSION}"
                            OROWAN_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
                            OROWAN_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
