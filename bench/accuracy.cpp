@@ -1,4 +1,4 @@
-// `accuracy`: the speed-against-error report (issue 6, "Speed against error"). How to read it:
+// `accuracy`: the speed-against-error report (README, "Speed against error"). How to read it:
 // bench/accuracy.md. What it runs and why: bench/accuracy_plan.hpp.
 //
 //   1. relax the reference bicrystal once, at dt_0/2 (mu_p = 0);

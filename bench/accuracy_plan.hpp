@@ -1,5 +1,5 @@
 #pragma once
-// What the speed-against-error report runs (issue 6, "Speed against error") and what it costs.
+// What the speed-against-error report runs (README, "Speed against error") and what it costs.
 //
 // Scene: the reference bicrystal ((100,40), alpha 0.05, e 0.4; kernel/scene.hpp defaults) with
 // the default time step dt_0 = 8.9e-6 s. Cases: shear rates 0.3 and 1 /s x mu_p 0 and 0.1.

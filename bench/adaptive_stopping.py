@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Adaptive stopping against fixed-length runs (issue 6; results: bench/adaptive_stopping.md).
+"""Adaptive stopping against fixed-length runs (results: bench/adaptive_stopping.md).
 
     adaptive_stopping.py fixed-campaign ADAPTIVE.yaml FIXED.yaml
         writes the same campaign without protocol.adaptive_stop, named NAME_fixed with store

@@ -1,9 +1,10 @@
-// Speed of orowan against LAMMPS on the same system, in one invocation (issue 2, "Benchmark").
+// Speed of orowan against LAMMPS on the same system, in one invocation (README, "orowan against
+// LAMMPS").
 //
 //   1. build the default bicrystal ((100,40), alpha 0.05, e 0.4) and relax it with orowan;
 //   2. for mu_p = 0 and mu_p = 0.1: shear the relaxed crystal at rate 1 for the same number of
 //      steps with orowan (skin 0.5 d, its default), then with LAMMPS (Debian `lmp`, serial,
-//      skin 0.3 d, newton off: its best settings here, NOTES.md);
+//      skin 0.3 d, newton off: its best settings here, docs/lammps.md);
 //   3. print particle-steps per second of each (particles incl. walls x steps / time: orowan's
 //      wall time of advance(), LAMMPS' "Loop time"), a side-by-side check that both produced the
 //      same state (sigma_yy and mu_b = -sigma_xy / sigma_yy at the last step), and end with one
@@ -95,9 +96,9 @@ CaseResult run_case(const Simulation& relaxed, double friction, const Options& o
   // LAMMPS on the same relaxed state, observables at steps 0 and N only.
   orowan::reference::LammpsJob job;
   job.scene = relaxed.scene();
-  // LAMMPS at its own best skin here (0.3 d, NOTES.md), not orowan's 0.5 d: each code is timed
-  // at the settings that are fastest for it. The skin changes when lists are rebuilt, never the
-  // forces, so both still integrate the same trajectory.
+  // LAMMPS at its own best skin here (0.3 d, docs/lammps.md), not orowan's 0.5 d: each code is
+  // timed at the settings that are fastest for it. The skin changes when lists are rebuilt,
+  // never the forces, so both still integrate the same trajectory.
   job.scene.skin_fraction = 0.3;
   job.particles = relaxed.particles();
   job.box = relaxed.box();
@@ -125,8 +126,8 @@ CaseResult run_case(const Simulation& relaxed, double friction, const Options& o
   const Observables& k = simulation.last_observables();
   const orowan::reference::LammpsObservables& l = lammps.observables.back();
   const double mobile = static_cast<double>(simulation.particles().mobile_count());
-  // mu_b = -sigma_xy / sigma_yy (issue 4): compressive stresses are positive here, so the
-  // shear stress of the wall dragged in +x is negative.
+  // mu_b = -sigma_xy / sigma_yy (the study's definition): compressive stresses are positive
+  // here, so the shear stress of the wall dragged in +x is negative.
   const double kernel_mu_b = -k.sigma_xy / k.sigma_yy;
   const double lammps_mu_b = -l.sigma_xy / l.sigma_yy;
   fmt::print("check mu_p={} at step {} (strain {:.3g}):\n", friction, k.step, k.strain);

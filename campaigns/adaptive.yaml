@@ -1,4 +1,4 @@
-# Adaptive stopping measured (issue 6, bench/adaptive_stopping.md): a grid like demo.yaml's,
+# Adaptive stopping measured (bench/adaptive_stopping.md): a grid like demo.yaml's,
 # smaller and with 6x longer shear runs, whose shear runs stop once mu_b is known to 2%.
 #   mpirun -np 3 orowan run campaigns/adaptive.yaml
 # bench/adaptive_stopping.py writes the same campaign without `adaptive_stop` (fixed-length

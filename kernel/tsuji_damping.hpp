@@ -6,7 +6,7 @@
 // This is the sixth-order polynomial of LAMMPS `damping tsuji` in the generation the study
 // used (Debian 12 `lmp`, 29 Sep 2021): it is applied WITHOUT the sqrt(2) factor that later
 // LAMMPS versions multiply in. Consequence: the true restitution of a head-on collision is
-// higher than the nominal e (e.g. 0.5295 for nominal 0.4, ~0.62 for 0.5; measured in NOTES.md
+// higher than the nominal e (e.g. 0.5295 for nominal 0.4, ~0.62 for 0.5; measured in docs/lammps.md
 // and in tests/kernel/collision_test.cpp).
 
 namespace orowan::kernel {

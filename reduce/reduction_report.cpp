@@ -13,6 +13,19 @@ std::string with_error(double value, double error) {
   return fmt::format("{:.3e} +- {:.1e}", value, error);
 }
 
+// One line per run by `append_row`, at most max_rows of them, then how many the CSV holds more.
+template <class AppendRow>
+void append_rows(std::string& text, const std::vector<ReducedRun>& runs, std::size_t max_rows,
+                 const AppendRow& append_row) {
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    if (k == max_rows) {
+      text += fmt::format("... {} more runs in the CSV file\n", runs.size() - max_rows);
+      return;
+    }
+    append_row(runs[k]);
+  }
+}
+
 void append_table(std::string& text, const Reduction& reduction, std::size_t max_rows) {
   const auto& runs = reduction.runs;
   text += fmt::format(
@@ -22,12 +35,7 @@ void append_table(std::string& text, const Reduction& reduction, std::size_t max
   text += fmt::format("{:>9} {:>5} {:>7} {:>6} {:>5} {:>9} {:>21} {:>4} {:>9} {:>9} {:>11} {:>4}\n",
                       "size", "alpha", "rate", "mu_p", "e", "v_d/v_s", "mu_b", "blk", "I", "N(6-Z)",
                       "N(6-Z)a^1.5", "1-d");
-  std::size_t shown = 0;
-  for (const ReducedRun& run : runs) {
-    if (shown++ == max_rows) {
-      text += fmt::format("... {} more runs in the CSV file\n", runs.size() - max_rows);
-      break;
-    }
+  append_rows(text, runs, max_rows, [&](const ReducedRun& run) {
     text += fmt::format(
         "{:>9} {:>5.3f} {:>7.3g} {:>6.0e} {:>5.2f} {:>9.3e} {:>20}{:1} {:>4} {:>9.3e} {:>9.2f} "
         "{:>11.3f} {:>4}\n",
@@ -35,7 +43,7 @@ void append_table(std::string& text, const Reduction& reduction, std::size_t max
         run.restitution, run.velocity_ratio, with_error(run.mu_b, run.mu_b_error),
         run.mu_b_error_reliable ? "" : "*", run.mu_b_block_size, run.inertial_number,
         run.coordination_deficit, run.scaled_deficit, run.single_dislocation ? "yes" : "no");
-  }
+  });
 }
 
 void append_plateau(std::string& text, const PlateauFit& fit, const std::string& indent) {
@@ -108,12 +116,7 @@ void append_glide(std::string& text, const Reduction& reduction, std::size_t max
   text += fmt::format("{:>9} {:>5} {:>7} {:>6} {:>5} {:>9} {:>22} {:>5} {:>9} {:>9} {:>6}\n",
                       "size", "alpha", "rate", "mu_p", "e", "v_d/v_s", "v_d_measured/v_d", "disl",
                       "passes", "measured", "proxy");
-  std::size_t shown = 0;
-  for (const ReducedRun& run : runs) {
-    if (shown++ == max_rows) {
-      text += fmt::format("... {} more runs in the CSV file\n", runs.size() - max_rows);
-      break;
-    }
+  append_rows(text, runs, max_rows, [&](const ReducedRun& run) {
     text += fmt::format(
         "{:>9} {:>5.3f} {:>7.3g} {:>6.0e} {:>5.2f} {:>9.3e} {:>22} {:>5g} {:>9.1f} {:>9} {:>6}\n",
         fmt::format("({},{})", run.cells_x, run.rows), run.alpha, run.shear_rate, run.friction,
@@ -122,7 +125,7 @@ void append_glide(std::string& text, const Reduction& reduction, std::size_t max
                     run.v_d_measured_over_orowan_error),
         run.dislocations, run.passes, run.measured_single_dislocation ? "1-d" : "-",
         run.single_dislocation ? "1-d" : "-");
-  }
+  });
   const RegimeAgreement& a = reduction.regime_agreement;
   text += fmt::format(
       "\nSingle-dislocation regime, measured (one cluster at v_d) against the proxy "

@@ -31,7 +31,7 @@ struct LammpsJob {
   // Every this many steps (step 0 included) the mobile-group stress and contact count are
   // written; 0 writes none.
   long observable_interval = 0;
-  // LAMMPS `newton` for pairs: off is the fastest serial setting for this system (NOTES.md).
+  // LAMMPS `newton` for pairs: off is the fastest serial setting for this system (docs/lammps.md).
   bool newton_pair = false;
 };
 

@@ -69,7 +69,8 @@ def main():
 
     print("\n## 3. damping at alpha 0.05, mu_p 0: (mu_b - mu_0) / (kappa alpha^1/2 v_d/v_s)")
     damping = [r for r in valid if r["friction"] == 0 and r["alpha"] == 0.05 and r["shear_rate"] in (0.1, 1)]
-    plateau = min((r for r in sweep if r["alpha"] == 0.05), key=lambda r: r["shear_rate"])["mu_b"]
+    at_alpha = [r for r in sweep if r["alpha"] == 0.05]
+    plateau = min(at_alpha, key=lambda r: r["shear_rate"])["mu_b"] if at_alpha else float("nan")
     for r in sorted(damping, key=lambda r: (r["shear_rate"], r["restitution"])):
         x = r["v_d_over_v_s"]
         linear = r["kappa"] * math.sqrt(r["alpha"]) * x

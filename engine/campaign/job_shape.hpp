@@ -1,5 +1,6 @@
 #pragma once
-// The shape of the batch jobs that carry a campaign through a cluster's time limit (issue 5).
+// The shape of the batch jobs that carry a campaign through a cluster's time limit
+// (slurm/README.md).
 //
 // A job on C cores runs `mpirun -np C+1`: rank 0 is the master, which sleeps between polls
 // (< 2% of a core), so C workers keep every allocated core computing. At the time-limit

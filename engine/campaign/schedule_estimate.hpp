@@ -1,9 +1,9 @@
 #pragma once
 // How long a plan takes on a number of worker cores, from the cost model.
 //
-// Replays what the master does (issue 3): relaxations first, a shear run only once its
-// relaxation is done, and among the runs that may start the longest expected one first
-// (list scheduling; its makespan is at most total / workers + the longest chain of a
+// Replays what the master does (engine/farm/master.cpp): relaxations first, a shear run only
+// once its relaxation is done, and among the runs that may start the longest expected one
+// first (list scheduling; its makespan is at most total / workers + the longest chain of a
 // relaxation and one of its shear runs).
 
 #include <cstddef>

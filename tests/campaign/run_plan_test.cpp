@@ -31,7 +31,7 @@ std::set<std::string> ids_of(const RunPlan& plan) {
   return ids;
 }
 
-// The study's grid as issue 3 states it: 4 x 4 x 13 x 6 x 4 = 4992 shear runs and
+// The study's grid as the study states it: 4 x 4 x 13 x 6 x 4 = 4992 shear runs and
 // 4 x 4 x 4 = 64 relaxations.
 TEST(RunPlan, PaperCampaignIsTheIssuesGrid) {
   const Campaign paper = load_campaign(campaign_path("paper.yaml"));

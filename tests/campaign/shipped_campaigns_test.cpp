@@ -1,4 +1,4 @@
-// The shipped campaigns keep the properties issue 3 asks of them and their comments state:
+// The shipped campaigns keep the properties required of them and their comments state:
 // paper.yaml is tested in run_plan_test.cpp; here demo.yaml (the README's main command: under
 // 10 minutes on 2 cores, v_d / v_s from ~0.01 to ~1, several dislocation passes per shear
 // run, mu_p = 0 and one friction value) and tiny.yaml (the tests' campaign: under a minute on

@@ -28,4 +28,4 @@ foreach(test ${OROWAN_CAMPAIGN_TESTS})
                    ${MPIEXEC_EXECUTABLE} "${OROWAN_MPIEXEC_FLAG_TEXT}" ${OROWAN_H5DIFF})
   set_tests_properties(engine_${test} PROPERTIES LABELS "engine;mpi" TIMEOUT 600)
 endforeach()
-set_tests_properties(engine_campaign_refusals PROPERTIES LABELS "engine;mpi;hard")  # issue 6
+set_tests_properties(engine_campaign_refusals PROPERTIES LABELS "engine;mpi;hard")

@@ -3,7 +3,7 @@
 # (3 workers) gives bit-identical /results (compare_results.py compares bytes; h5diff too);
 # every run is done, every shear series complete; h5py reads it (docs/read_store.py);
 # `orowan status` reports all done. The master's CPU use while 3 workers compute is measured
-# from /proc: it must stay below 2% of a core (issue 3).
+# from /proc: it must stay below 2% of a core.
 # Usage: campaign_rank_counts_test.sh OROWAN MPIEXEC "MPIEXEC_FLAGS" [H5DIFF]
 OROWAN=$1 MPIEXEC=$2 MPIEXEC_FLAGS=$3 H5DIFF=${4:-}
 source "$(dirname "$0")/campaign_test_lib.sh"

@@ -4,7 +4,7 @@
 # Every test works in its own temporary directory and stops what it started, by pid.
 
 set -euo pipefail
-PYTHON=/usr/bin/python3  # the interpreter with h5py and numpy (shared/NOTES.md)
+PYTHON=/usr/bin/python3  # the interpreter with h5py and numpy (docs/lammps.md)
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 CAMPAIGNS="$HERE/campaigns"
 WORK="$(mktemp -d "${TMPDIR:-/tmp}/orowan_campaign_test.XXXXXX")"

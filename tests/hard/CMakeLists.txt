@@ -1,4 +1,4 @@
-# Numerically hard cases (label `hard`, issue 6), shortened to run in a few minutes in Release:
+# Numerically hard cases (label `hard`), shortened to run in a few minutes in Release:
 # the energy balance of the largest, fastest system and of the stiffest, most damped and most
 # frictional contacts; the time-step bound; the long-run drift of the wall and the wrapping.
 # (The run forced past stability is tests/engine/campaign_refusals_test.sh, also `hard`.)

@@ -1,4 +1,4 @@
-// Energy balance of the hard contact parameters (issue 6): alpha 0.09 (stiffest contacts),
+// Energy balance of the hard contact parameters: alpha 0.09 (stiffest contacts),
 // e 0.2 (strongest damping, kappa 0.72) and mu_p 0.3 (frequent slip), each on a (50,20)
 // bicrystal relaxed for 10^4 steps and sheared at rate 1 to a strain of 0.178 (2 10^4 steps),
 // other parameters the study's (alpha 0.05, e 0.4, mu_p 0.1, dt 8.9e-6 s).

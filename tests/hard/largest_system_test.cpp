@@ -1,4 +1,4 @@
-// The largest system at the highest rate (issue 6): the (400,40) bicrystal (16 020 mobile
+// The largest system at the highest rate: the (400,40) bicrystal (16 020 mobile
 // particles), alpha 0.05, e 0.4, sheared at rate 3 /s (wall speed 0.1 m/s, v_d/v_s ~ 2.7),
 // after a short relaxation (5000 steps), to a strain of 0.214 (8000 steps of 8.9e-6 s),
 // frictionless (the fast path) and at mu_p 0.1.

@@ -1,4 +1,4 @@
-// Long-run drift (issue 6): the tiny (4,2) bicrystal (9 mobile particles between walls of 4 and
+// Long-run drift: the tiny (4,2) bicrystal (9 mobile particles between walls of 4 and
 // 5) relaxed, then sheared frictionless at rate 1 for 10^7 steps of 8.9e-6 s: strain 89, the
 // top wall travels 0.22 m, 58 periods L = 3.8 mm.
 //

@@ -1,4 +1,4 @@
-// The time-step bound of kernel/stability.hpp at its edge (issue 6): scene validation
+// The time-step bound of kernel/stability.hpp at its edge: scene validation
 // (kernel/scene.cpp) accepts dt exactly at the bound and refuses dt 1% above it with a message
 // that names the bound and its value; and a bicrystal relaxed and sheared AT the bound (3.05 x
 // the study's dt at alpha 0.05, 2.63 x at alpha 0.09) stays stable and conserves energy.

@@ -1,4 +1,5 @@
-// The bicrystal construction against the formulas of issue 2 (reference: those formulas,
+// The bicrystal construction against the formulas of the scene's specification (README, "The
+// scene and the contact law"; reference: those formulas,
 // evaluated here independently of kernel/bicrystal.cpp):
 //   b = (1 - alpha) d, L = N_x b, H = sqrt(3) (N_y + 1) b / 2, row k at y = k sqrt(3) b / 2;
 //   rows k = 0 .. N_y/2 (bottom wall, lower mobile half): N_x particles at x = i b + (k mod 2) b/2;
@@ -21,7 +22,7 @@ namespace {
 
 struct ShapeCase {
   int cells_x, rows;
-  std::size_t mobile;  // expected N (issue 2)
+  std::size_t mobile;  // expected N (README, "The scene and the contact law")
 };
 
 const std::vector<ShapeCase> shapes = {

@@ -1,5 +1,6 @@
 #pragma once
-// Closed forms the kernel tests compare against, written from the formulas of issue 2 and of
+// Closed forms the kernel tests compare against, written from the formulas of the scene's
+// specification (README, "The scene and the contact law") and of
 // Johnson, Contact Mechanics (1985), independently of kernel/material.hpp (which they check).
 // Two identical spheres of diameter d, density rho, Young's modulus E, Poisson ratio nu.
 

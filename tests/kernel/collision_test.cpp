@@ -14,7 +14,7 @@
 //    linearly in r between steps (error O((dt/t_c)^2) ~ 1e-5), the Verlet trajectory error is
 //    O((dt/t_c)^2), and the residual damping lengthens the contact by 4e-5 (reference), while
 //    miscounting the contact by one step is 3.3e-3 and fails.
-//  - the documented consequence of the sqrt(2)-free Tsuji damping (NOTES.md, LAMMPS 2021):
+//  - the documented consequence of the sqrt(2)-free Tsuji damping (docs/lammps.md, LAMMPS 2021):
 //    the true restitution of nominal 0.4 is 0.5295 (LAMMPS converged in dt; independent
 //    integration 0.529558) and of nominal 0.8 is 0.853383; nominal 0.5 gives about 0.62.
 
@@ -74,7 +74,7 @@ TEST(Collision, ReferenceIntegrationIsConverged) {
     EXPECT_NEAR(coarse.restitution, fine.restitution, 2e-7) << "nominal e " << e;
     EXPECT_NEAR(coarse.contact_time / fine.contact_time, 1.0, 2e-7);
   }
-  // The independent integration quoted in NOTES.md (6 digits).
+  // The independent integration quoted in docs/lammps.md (6 digits).
   EXPECT_NEAR(integrate_collision(reference_law(material, 0.4), approach_speed, reference_steps)
                   .restitution,
               0.529558, 1e-6);
@@ -127,7 +127,7 @@ TEST(Collision, ContactTimeAtUnitRestitutionIsHertzian) {
 }
 
 TEST(Collision, TrueRestitutionExceedsNominal) {
-  // Converged LAMMPS (NOTES.md): 0.5295 for nominal 0.4; issue 2: about 0.62 for nominal 0.5.
+  // Converged LAMMPS (docs/lammps.md): 0.5295 for nominal 0.4; the study: about 0.62 for 0.5.
   EXPECT_NEAR(kernel_collision(0.4, fine_time_step).restitution, 0.5295, 1e-3);
   EXPECT_NEAR(kernel_collision(0.5, fine_time_step).restitution, 0.62, 1e-2);
   EXPECT_NEAR(kernel_collision(0.8, fine_time_step).restitution, 0.8534, 1e-3);

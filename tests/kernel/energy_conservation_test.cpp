@@ -6,7 +6,7 @@
 // constant of the motion.
 //
 // Reference: conservation of E = K + U. Tolerances:
-//  - |E(t) - E(0)| <= 1e-6 E(0) over 1e5 steps (issue 2). Velocity Verlet conserves a shadow
+//  - |E(t) - E(0)| <= 1e-6 E(0) over 1e5 steps (required). Velocity Verlet conserves a shadow
 //    energy; the measured E fluctuates by ~1% of the perturbation energy K(0) at dt = 8.9e-6 s
 //    (omega_max dt ~ 0.36 for the stiffest lattice mode). The perturbation (random velocities up
 //    to 5e-3 m/s, displacements ~2e-7 m << the overlap alpha d = 5e-5 m, so no contact opens and

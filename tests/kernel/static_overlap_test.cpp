@@ -1,5 +1,5 @@
 // Two spheres at a static overlap: the Hertz normal force and the Mindlin tangential spring
-// against their closed forms (closed_forms.hpp, from issue 2 / Johnson 1985).
+// against their closed forms (closed_forms.hpp, from the scene's specification / Johnson 1985).
 //
 //   F_n = k_n xi^{3/2},            k_n = E sqrt(d) / (3 (1 - nu^2))
 //   F_t = -k_t sqrt(xi) h,         k_t = E sqrt(d) / ((1 + nu)(2 - nu))
@@ -24,7 +24,7 @@ namespace {
 
 constexpr double relative_tolerance = 1e-12;
 
-// The stiffness LAMMPS reports for E = 1e6, nu = 0.45, d = 1e-3 (NOTES.md, measured with the
+// The stiffness LAMMPS reports for E = 1e6, nu = 0.45, d = 1e-3 (docs/lammps.md, measured with the
 // Debian lmp): an external check of the closed form itself.
 TEST(StaticOverlap, NormalStiffnessEqualsLammps) {
   const Material material;

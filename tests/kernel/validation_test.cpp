@@ -1,6 +1,7 @@
-// Bad input is refused with std::invalid_argument whose message names the parameter (issue 2,
-// test 9): odd N_y, alpha outside (0, 0.5), e outside (0, 1], negative or non-finite rates and
-// friction, negative step counts, and a time step above the stability bound.
+// Bad input is refused with std::invalid_argument whose message names the parameter (as the
+// specification requires): odd N_y, alpha outside (0, 0.5), e outside (0, 1], negative or
+// non-finite rates and friction, negative step counts, and a time step above the stability
+// bound.
 //
 // The bound (kernel/stability.hpp) is a fifth of the linearised Hertz contact time at the
 // lattice overlap alpha d, t_c = pi sqrt(m_eff / k_lin), k_lin = (3/2) k_n sqrt(alpha d); it is

@@ -2,7 +2,7 @@
 // orowan gives equals the one LAMMPS gives (Debian `lmp`, 29 Sep 2021, pair granular
 // hertz/material ... damping tsuji, whose damping has no sqrt(2) factor) to 1e-6.
 // Both integrate the same force law with the same velocity-Verlet steps, so they agree to
-// rounding; 1e-6 is the tolerance of issue 2, test 8.
+// rounding; 1e-6 is the tolerance the specification sets for the LAMMPS cross-checks.
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>

@@ -4,7 +4,8 @@
 // Reference: LAMMPS pair_style granular hertz/material ... damping tsuji tangential mindlin
 // NULL 1.0 mu_p, fix nve/sphere, fix move for the top wall (reference/lammps_input_script.hpp).
 // Both codes do the same floating-point operations up to their order, so they agree to
-// rounding; the tolerances (issue 2, test 8) leave room for rounding only:
+// rounding; the tolerances (those the specification sets for the LAMMPS cross-checks) leave
+// room for rounding only:
 //   forces after the first step    1e-10 k_n (alpha d)^{3/2} (the typical contact force);
 //   torques after the first step   the same force scale times the lever arm d/2;
 //   positions after 200 steps      1e-9 d (x compared modulo L: the codes wrap at other times);

@@ -18,7 +18,7 @@
 namespace orowan::reduce {
 namespace {
 
-// The study's grid (issue 3): sizes, alphas, the rates whose v_d/v_s stays in the
+// The study's grid: sizes, alphas, the rates whose v_d/v_s stays in the
 // single-dislocation range (< 0.6), mu_p and e, with v_d/v_s from the engine's formulas.
 std::vector<FrictionSample> study_grid() {
   const kernel::Material material;
