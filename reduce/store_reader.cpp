@@ -50,9 +50,13 @@ StoreReader::StoreReader(const std::string& path)
   require(file_, layout::runs, path);
   require(file_, layout::series, path);
 
-  // The material is the campaign's: the store keeps the campaign file verbatim.
+  // The material is the campaign's: the store keeps the campaign file verbatim. Its time step
+  // was judged when the campaign ran (`orowan run --allow-unstable-time-step` may have let it
+  // past the stability bound), so the bound is not checked again here.
   const std::string yaml = hdf5::Dataset::open(file_, layout::campaign_yaml).read_string();
-  material_ = engine::parse_campaign(yaml, path + ":" + layout::campaign_yaml).material;
+  material_ = engine::parse_campaign(yaml, path + ":" + layout::campaign_yaml,
+                                     /*allow_unstable_time_step=*/true)
+                  .material;
 
   const hdf5::Group table = hdf5::Group::open(file_, layout::runs);
   const std::vector<std::string> ids = hdf5::Dataset::open(table, "id").read_strings();

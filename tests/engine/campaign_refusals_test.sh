@@ -23,6 +23,9 @@ store_check blowup.h5 counts done=3 failed=3 pending=0 running=0
 store_check blowup.h5 failed-with "escaped the walls"
 store_check blowup.h5 complete-series
 grep -q "FAILED at step" blowup.log || fail "the failure is not logged"
+# A store whose campaign ran past the time-step bound (forced) is reduced like any other.
+expect_exit 0 blowup_reduce.log "$OROWAN" reduce blowup.h5 --no-figures
+grep -q "2 shear runs done" blowup_reduce.log || { cat blowup_reduce.log; fail "reduce of a forced store"; }
 
 # A store in use.
 touch started.marker
