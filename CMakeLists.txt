@@ -52,6 +52,17 @@ find_package(spdlog REQUIRED)
 find_package(yaml-cpp REQUIRED)   # exports the target `yaml-cpp` (0.7.0)
 find_package(CLI11 REQUIRED)
 
+# The layers, bottom first; each depends only on those above it in this list
+# (docs/architecture.md):
+#   stats, hdf5, store (schema), support   shared bottom layer, nothing of orowan below
+#   kernel                                 the serial DEM kernel
+#   engine                                 campaigns, the MPI farm, the store writer
+#   reduce                                 beside the engine: reads a store, fits, figures
+#   app                                    the `orowan` executable over engine and reduce
+add_subdirectory(stats)
+add_subdirectory(hdf5)
+add_subdirectory(store)
+add_subdirectory(support)
 add_subdirectory(kernel)
 add_subdirectory(engine)
 add_subdirectory(reduce)

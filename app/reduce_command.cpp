@@ -13,7 +13,7 @@
 
 #include "app/commands.hpp"
 #include "engine/campaign/campaign.hpp"
-#include "engine/hdf5/error.hpp"
+#include "hdf5/error.hpp"
 #include "engine/store/lock_file.hpp"
 #include "reduce/figure_script.hpp"
 #include "reduce/reduction.hpp"
@@ -70,7 +70,12 @@ int reduce(const ReduceArguments& arguments) {
   }
   reduce::Reduction reduction;
   try {
-    reduction = reduce::reduce_store(arguments.store, options);
+    // Stores older than the /campaign material attributes: the material from the stored YAML,
+    // whose time step was judged when the campaign ran (so it is not judged again).
+    const auto legacy_material = [](const std::string& yaml, const std::string& where) {
+      return engine::parse_campaign(yaml, where, /*allow_unstable_time_step=*/true).material;
+    };
+    reduction = reduce::reduce_store(arguments.store, options, legacy_material);
   } catch (const hdf5::Error& error) {
     spdlog::error("{}: cannot read the store: {}", arguments.store, error.what());
     return bad_input;

@@ -12,12 +12,13 @@
 #include <vector>
 
 #include "app/commands.hpp"
-#include "engine/hdf5/dataset.hpp"
-#include "engine/hdf5/file.hpp"
+#include "hdf5/dataset.hpp"
+#include "hdf5/file.hpp"
 #include "engine/store/recorded_series.hpp"
 #include "kernel/observables.hpp"
 #include "kernel/simulation.hpp"
-#include "reduce/steady_value.hpp"
+#include "stats/bulk_friction.hpp"
+#include "stats/steady_value.hpp"
 
 namespace orowan::app {
 namespace {
@@ -38,7 +39,7 @@ struct SimulateOptions {
 using engine::RecordedSeries;
 
 const std::vector<double>& column(const RecordedSeries& series, std::string_view name) {
-  const auto& names = engine::store_layout::observables;
+  const auto& names = store_layout::observables;
   const auto found = std::find(names.begin(), names.end(), name);
   return series.columns[static_cast<std::size_t>(found - names.begin())];
 }
@@ -59,7 +60,7 @@ void write_output(const SimulateOptions& options, const kernel::Simulation& simu
   hdf5::write_attribute(file, "record_interval", std::int64_t{options.record_interval});
   const hdf5::Group series_group = hdf5::Group::create(file, "series");
   for (std::size_t k = 0; k < engine::observable_count; ++k) {
-    hdf5::write_vector<double>(series_group, std::string(engine::store_layout::observables[k]),
+    hdf5::write_vector<double>(series_group, std::string(store_layout::observables[k]),
                                series.columns[k]);
   }
   const hdf5::Group final_group = hdf5::Group::create(file, "final");
@@ -136,13 +137,10 @@ int simulate(const SimulateOptions& options) {
                  options.record_interval);
     return done;
   }
-  // mu_b = -sigma_xy / sigma_yy over the final fraction of the series.
-  std::vector<double> minus_shear_stress = column(series, "sigma_xy");
-  for (double& value : minus_shear_stress) value = -value;
-  const reduce::SteadyValue stress_ratio =
-      reduce::steady_ratio(minus_shear_stress, column(series, "sigma_yy"), options.steady_fraction);
-  const reduce::SteadyValue normal_stress =
-      reduce::steady_value(column(series, "sigma_yy"), options.steady_fraction);
+  const stats::SteadyValue stress_ratio = stats::steady_bulk_friction(
+      column(series, "sigma_xy"), column(series, "sigma_yy"), options.steady_fraction);
+  const stats::SteadyValue normal_stress =
+      stats::steady_value(column(series, "sigma_yy"), options.steady_fraction);
   fmt::print("stress ratio mu_b = {:.5g} +- {:.2g}{} (final {:.0f}% of {} records)\n",
              stress_ratio.mean, stress_ratio.error,
              stress_ratio.reliable ? "" : " (series too short for a reliable error)",

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
-#include "engine/hdf5/dataset.hpp"
+#include "hdf5/dataset.hpp"
 #include "engine/store/lock_file.hpp"
 #include "engine/store/store.hpp"
 

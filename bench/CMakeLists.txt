@@ -3,7 +3,7 @@ file(GLOB OROWAN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 foreach(source ${OROWAN_BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE orowan_kernel orowan_lammps_reference CLI11::CLI11)
+  target_link_libraries(${name} PRIVATE orowan_kernel orowan_stats orowan_lammps_reference CLI11::CLI11)
 endforeach()
 
 # `cmake --build <build> --target run_lammps_comparison` builds and runs the comparison
@@ -17,7 +17,7 @@ add_custom_target(run_lammps_comparison
 # The speed-against-error report (bench/accuracy.md): steady values from the reducer, the plot
 # by bench/accuracy_plot.py with the Python configured in reduce/ (Debian's matplotlib).
 if(TARGET accuracy)
-  target_link_libraries(accuracy PRIVATE orowan_reduce)
+  target_link_libraries(accuracy PRIVATE orowan_reduce orowan_engine)
   target_compile_definitions(accuracy PRIVATE
     OROWAN_PYTHON="${OROWAN_PYTHON}"
     OROWAN_ACCURACY_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/accuracy_plot.py")

@@ -31,7 +31,7 @@
 #include "bench/accuracy_report.hpp"
 #include "bench/accuracy_statistics.hpp"
 #include "kernel/simulation.hpp"
-#include "reduce/figure_script.hpp"
+#include "support/child_process.hpp"
 
 namespace {
 
@@ -89,7 +89,7 @@ ShearRun run_shear(const AccuracyPlan& plan, const Simulation& relaxed, const Ke
   ShearSeries& series = run.series;
   const auto records = static_cast<std::size_t>(steps / row.record_interval);
   for (std::vector<double>* column :
-       {&series.strain, &series.sigma_yy, &series.minus_sigma_xy, &series.coordination_deficit})
+       {&series.strain, &series.sigma_yy, &series.sigma_xy, &series.coordination_deficit})
     column->reserve(records);
 
   const auto wall_start = std::chrono::steady_clock::now();
@@ -97,7 +97,7 @@ ShearRun run_shear(const AccuracyPlan& plan, const Simulation& relaxed, const Ke
   simulation.advance(steps, row.record_interval, [&series](const Observables& o) {
     series.strain.push_back(o.strain);
     series.sigma_yy.push_back(o.sigma_yy);
-    series.minus_sigma_xy.push_back(-o.sigma_xy);
+    series.sigma_xy.push_back(o.sigma_xy);
     series.coordination_deficit.push_back(o.coordination_deficit);
   });
   row.cpu_seconds = thread_cpu_seconds() - cpu_start;
@@ -196,7 +196,7 @@ void plot(const std::string& directory) {
   const char* script = std::getenv("OROWAN_ACCURACY_PLOT");
   const std::vector<std::string> command = {
       python ? python : OROWAN_PYTHON, script ? script : OROWAN_ACCURACY_PLOT_SCRIPT, directory};
-  const int status = orowan::reduce::run_program(command);
+  const int status = orowan::support::run_program(command);
   if (status != 0) {
     spdlog::warn("plot failed (exit status {}); rerun: {} {} {}", status, command[0], command[1],
                  command[2]);

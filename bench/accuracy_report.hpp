@@ -60,7 +60,7 @@ struct RunLengthCase {
 
 namespace detail {
 
-inline std::string value_with_error(const reduce::SteadyValue& v) {
+inline std::string value_with_error(const stats::SteadyValue& v) {
   return fmt::format("{:.5g} +- {:.2g}{}", v.mean, v.error, v.reliable ? "" : "*");
 }
 
@@ -258,7 +258,7 @@ inline void write_run_length_csv(const std::string& path, const std::vector<RunL
   using detail::csv_number;
   for (const RunLengthCase& c : cases) {
     for (const RunLengthPoint& p : c.points) {
-      const reduce::SteadyValue& v = p.steady.stress_ratio;
+      const stats::SteadyValue& v = p.steady.stress_ratio;
       file << csv_number(c.shear_case.shear_rate) << ',' << csv_number(c.shear_case.friction) << ','
            << csv_number(p.run_strain) << ',' << csv_number(p.window_fraction) << ','
            << csv_number(p.steady.window_strain) << ',' << p.steady.window_records << ','
@@ -298,7 +298,7 @@ inline void write_series_csv(const std::string& path,
     for (std::size_t t = 0; t < series->size(); ++t) {
       file << csv_number(c.shear_rate) << ',' << csv_number(c.friction) << ','
            << csv_number(series->strain[t]) << ','
-           << csv_number(series->minus_sigma_xy[t] / series->sigma_yy[t]) << ','
+           << csv_number(stats::bulk_friction(series->sigma_xy[t], series->sigma_yy[t])) << ','
            << csv_number(series->sigma_yy[t]) << ',' << csv_number(series->coordination_deficit[t])
            << '\n';
     }

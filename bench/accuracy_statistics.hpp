@@ -14,8 +14,9 @@
 #include <span>
 #include <vector>
 
-#include "reduce/linear_least_squares.hpp"
-#include "reduce/steady_value.hpp"
+#include "stats/linear_least_squares.hpp"
+#include "stats/bulk_friction.hpp"
+#include "stats/steady_value.hpp"
 
 namespace orowan::bench {
 
@@ -23,16 +24,16 @@ namespace orowan::bench {
 struct ShearSeries {
   std::vector<double> strain;
   std::vector<double> sigma_yy;              // [Pa]
-  std::vector<double> minus_sigma_xy;        // -sigma_xy [Pa]: mu_b = <-sigma_xy> / <sigma_yy>
+  std::vector<double> sigma_xy;              // [Pa]: mu_b = -<sigma_xy> / <sigma_yy>
   std::vector<double> coordination_deficit;  // N (6 - Z)
 
   std::size_t size() const { return strain.size(); }
 };
 
 struct SteadyValues {
-  reduce::SteadyValue stress_ratio;  // mu_b
-  reduce::SteadyValue sigma_yy;
-  reduce::SteadyValue coordination_deficit;
+  stats::SteadyValue stress_ratio;  // mu_b
+  stats::SteadyValue sigma_yy;
+  stats::SteadyValue coordination_deficit;
   double window_strain = 0.0;  // strain the window spans
   std::size_t window_records = 0;
 };
@@ -52,10 +53,10 @@ inline SteadyValues steady_values(const ShearSeries& series, std::size_t records
   };
   SteadyValues values;
   values.stress_ratio =
-      reduce::steady_ratio(first(series.minus_sigma_xy), first(series.sigma_yy), fraction);
-  values.sigma_yy = reduce::steady_value(first(series.sigma_yy), fraction);
-  values.coordination_deficit = reduce::steady_value(first(series.coordination_deficit), fraction);
-  const std::size_t begin = reduce::steady_window_begin(records, fraction);
+      stats::steady_bulk_friction(first(series.sigma_xy), first(series.sigma_yy), fraction);
+  values.sigma_yy = stats::steady_value(first(series.sigma_yy), fraction);
+  values.coordination_deficit = stats::steady_value(first(series.coordination_deficit), fraction);
+  const std::size_t begin = stats::steady_window_begin(records, fraction);
   values.window_records = records - begin;
   // The window averages records begin .. records-1, each standing for the strain since the
   // one before it.
@@ -71,8 +72,8 @@ inline SteadyValues steady_values(const ShearSeries& series, std::size_t records
 // gliding dislocation) they stay correlated, their difference scatters less than this, and
 // |deviation| understates how significant a difference is. Returns 0 for identical values
 // with zero errors, +-inf for different ones.
-inline double deviation_in_errors(const reduce::SteadyValue& value,
-                                  const reduce::SteadyValue& reference) {
+inline double deviation_in_errors(const stats::SteadyValue& value,
+                                  const stats::SteadyValue& reference) {
   const double difference = value.mean - reference.mean;
   const double combined = std::hypot(value.error, reference.error);
   if (combined > 0.0) return difference / combined;
@@ -112,8 +113,8 @@ inline PowerLaw fit_power_law(std::span<const double> lengths, std::span<const d
     design(i, 1) = log_length[static_cast<std::size_t>(i)];
     values(i) = log_error[static_cast<std::size_t>(i)];
   }
-  const reduce::LinearFit fit =
-      reduce::linear_least_squares(design, values, Eigen::VectorXd::Ones(n));
+  const stats::LinearFit fit =
+      stats::linear_least_squares(design, values, Eigen::VectorXd::Ones(n));
   law.prefactor = std::exp(fit.parameters(0));
   law.exponent = fit.parameters(1);
   law.exponent_error = fit.errors(1);

@@ -26,6 +26,7 @@
 
 #include "kernel/simulation.hpp"
 #include "reference/lammps_run.hpp"
+#include "stats/bulk_friction.hpp"
 
 namespace {
 
@@ -126,10 +127,8 @@ CaseResult run_case(const Simulation& relaxed, double friction, const Options& o
   const Observables& k = simulation.last_observables();
   const orowan::reference::LammpsObservables& l = lammps.observables.back();
   const double mobile = static_cast<double>(simulation.particles().mobile_count());
-  // mu_b = -sigma_xy / sigma_yy (the study's definition): compressive stresses are positive
-  // here, so the shear stress of the wall dragged in +x is negative.
-  const double kernel_mu_b = -k.sigma_xy / k.sigma_yy;
-  const double lammps_mu_b = -l.sigma_xy / l.sigma_yy;
+  const double kernel_mu_b = orowan::stats::bulk_friction(k.sigma_xy, k.sigma_yy);
+  const double lammps_mu_b = orowan::stats::bulk_friction(l.sigma_xy, l.sigma_yy);
   fmt::print("check mu_p={} at step {} (strain {:.3g}):\n", friction, k.step, k.strain);
   fmt::print("  sigma_yy  orowan {:.10g} Pa  lammps {:.10g} Pa  relative difference {:.2e}\n",
              k.sigma_yy, l.sigma_yy, relative_difference(k.sigma_yy, l.sigma_yy));

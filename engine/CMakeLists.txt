@@ -1,10 +1,9 @@
 # The campaign engine: YAML campaigns, the run plan, the MPI farm and the parallel HDF5 store.
 file(GLOB_RECURSE OROWAN_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(orowan_engine ${OROWAN_ENGINE_SOURCES})
-target_include_directories(orowan_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${HDF5_C_INCLUDE_DIRS})
-target_compile_definitions(orowan_engine PUBLIC ${HDF5_C_DEFINITIONS})
-target_link_libraries(orowan_engine PUBLIC orowan_kernel MPI::MPI_C ${HDF5_C_LIBRARIES} yaml-cpp
-                      spdlog::spdlog orowan_statistics)
+target_include_directories(orowan_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(orowan_engine PUBLIC orowan_kernel orowan_stats orowan_hdf5 orowan_store_schema
+                      MPI::MPI_C yaml-cpp spdlog::spdlog)
 # The git commit of the source tree at configure time ("unknown" outside a git checkout), for
 # /provenance and `orowan --version`; "-dirty" marks uncommitted changes.
 execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} describe --always --dirty --abbrev=12
@@ -17,6 +16,3 @@ target_compile_definitions(orowan_engine PUBLIC OROWAN_GIT_COMMIT="${OROWAN_GIT_
 target_compile_definitions(orowan_engine PUBLIC OROWAN_VERSION="${PROJECT_VERSION}"
                            OROWAN_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
                            OROWAN_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
-# The MPI C API only: without this, <mpi.h> included from C++ pulls in Open MPI's deprecated C++
-# bindings, which need libmpi_cxx at link time.
-target_compile_definitions(orowan_engine PUBLIC OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)

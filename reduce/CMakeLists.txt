@@ -1,18 +1,12 @@
 # The reducer: steady values, errors, fits and collapse measures from a store, and the figure
 # script it runs (figures/orowan_figures.py).
 file(GLOB OROWAN_REDUCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-# Block averaging and steady values depend on nothing else; the engine's adaptive stopping
-# rule (engine/farm/stopping_rule.cpp) links them too, so they form their own library.
-set(OROWAN_STATISTICS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/block_average.cpp
-                              ${CMAKE_CURRENT_SOURCE_DIR}/steady_value.cpp)
-list(REMOVE_ITEM OROWAN_REDUCE_SOURCES ${OROWAN_STATISTICS_SOURCES})
-add_library(orowan_statistics ${OROWAN_STATISTICS_SOURCES})
-target_include_directories(orowan_statistics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(orowan_statistics PRIVATE orowan_options)
 add_library(orowan_reduce ${OROWAN_REDUCE_SOURCES})
 target_include_directories(orowan_reduce PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(orowan_reduce PUBLIC orowan_statistics orowan_engine orowan_options Eigen3::Eigen
-                      spdlog::spdlog)
+# Beside the engine, not above it: the reducer reads a store through the schema and the HDF5
+# wrappers, never through the engine's farm or campaign parser.
+target_link_libraries(orowan_reduce PUBLIC orowan_kernel orowan_stats orowan_hdf5 orowan_store_schema
+                      orowan_support Eigen3::Eigen spdlog::spdlog PRIVATE orowan_options)
 
 # The Python for the figures: Debian's python3-matplotlib/h5py/numpy belong to /usr/bin/python3
 # (a python3 earlier on PATH, e.g. pyenv's, may lack them). Overridable at run time by

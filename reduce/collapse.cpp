@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "reduce/linear_least_squares.hpp"
+#include "stats/linear_least_squares.hpp"
 
 namespace orowan::reduce {
 
@@ -30,8 +30,11 @@ bool fit_group(const std::vector<double>& log_x, const std::vector<double>& log_
   const Eigen::Index p = used_degree + 1;
   if (used_degree < 1 || n <= p) return false;
   // Centre and scale log x so that the powers stay well conditioned.
-  const Eigen::Map<const Eigen::VectorXd> u(log_x.data(), n);
-  const Eigen::Map<const Eigen::VectorXd> y(log_mu.data(), n);
+  // Copies, not maps of the std::vector storage: Eigen's vectorised sums start at the first
+  // 32-byte boundary of their operand, so over a map the order of summation (and the last bit
+  // of the result) would follow the heap layout of the build. Eigen's own vectors are aligned.
+  const Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(log_x.data(), n);
+  const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(log_mu.data(), n);
   const double centre = u.mean();
   const double scale = (u.array() - centre).abs().maxCoeff();
   Eigen::MatrixXd design(n, p);
@@ -40,7 +43,7 @@ bool fit_group(const std::vector<double>& log_x, const std::vector<double>& log_
     double power = 1.0;
     for (Eigen::Index k = 0; k < p; ++k, power *= t) design(i, k) = power;
   }
-  const LinearFit curve = linear_least_squares(design, y, Eigen::VectorXd::Ones(n));
+  const stats::LinearFit curve = stats::linear_least_squares(design, y, Eigen::VectorXd::Ones(n));
   sums.residual_squares += curve.chi_squared;
   sums.residual_dof += n - p;
   sums.total_squares += (y.array() - y.mean()).square().sum();

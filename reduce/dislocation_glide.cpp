@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "reduce/steady_value.hpp"
+#include "stats/steady_value.hpp"
 
 namespace orowan::reduce {
 
@@ -54,7 +54,7 @@ DislocationGlide measure_glide(const ShearRun& run, const ShearSeries& series, s
   for (std::size_t k = 0; k + 1 < x.size(); ++k) {
     velocity[k] = (x[k + 1] - x[k]) / (time[k + 1] - time[k]);
   }
-  const SteadyValue increments = steady_value(velocity, 1.0);
+  const stats::SteadyValue increments = stats::steady_value(velocity, 1.0);
 
   glide.v_d_measured = lab_velocity - wall_speed;
   glide.v_d_measured_error = increments.error;

@@ -10,7 +10,7 @@
 #include <unsupported/Eigen/NonLinearOptimization>
 #include <vector>
 
-#include "reduce/linear_least_squares.hpp"
+#include "stats/linear_least_squares.hpp"
 
 namespace orowan::reduce {
 
@@ -129,7 +129,7 @@ EmpiricalFit fit_empirical(std::span<const FrictionSample> samples) {
 
   Eigen::VectorXd parameters;
   try {
-    parameters = linear_least_squares(residuals.regressors, mu_b, mu_b.cwiseInverse().cwiseAbs2())
+    parameters = stats::linear_least_squares(residuals.regressors, mu_b, mu_b.cwiseInverse().cwiseAbs2())
                      .parameters;
   } catch (const std::invalid_argument& error) {
     fit.status = error.what();
@@ -157,7 +157,7 @@ EmpiricalFit fit_empirical(std::span<const FrictionSample> samples) {
   const double residual_variance = r.squaredNorm() / static_cast<double>(n - p);
   fit.log_residual_rms = std::sqrt(r.squaredNorm() / static_cast<double>(n));
   fit.residual_standard_deviation = std::sqrt(residual_variance);
-  const Eigen::MatrixXd covariance = parameter_covariance(jacobian, residual_variance);
+  const Eigen::MatrixXd covariance = stats::parameter_covariance(jacobian, residual_variance);
   for (Eigen::Index j = 0; j < p; ++j) {
     const std::size_t k = terms[static_cast<std::size_t>(j)];
     fit.model.parameters[k] = parameters(j);

@@ -1,17 +1,13 @@
 #include "figure_script.hpp"
 
 #include <fmt/format.h>
-#include <spawn.h>
 #include <spdlog/spdlog.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
-extern char** environ;
+#include "support/child_process.hpp"
 
 namespace orowan::reduce {
 
@@ -46,26 +42,12 @@ std::string find_script() {
 
 }  // namespace
 
-int run_program(const std::vector<std::string>& arguments) {
-  std::vector<char*> argv;
-  for (const std::string& argument : arguments) argv.push_back(const_cast<char*>(argument.c_str()));
-  argv.push_back(nullptr);
-  pid_t child = 0;
-  if (posix_spawnp(&child, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return 127;
-  int status = 0;
-  while (waitpid(child, &status, 0) < 0) {
-    if (errno != EINTR) return 127;
-  }
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-}
-
 FigureTools find_figure_tools() {
   FigureTools tools;
   tools.script = find_script();
   const std::string configured = environment("OROWAN_PYTHON");
   tools.python = configured.empty() ? OROWAN_PYTHON : configured;
-  const int status = run_program({tools.python, "-c", "import matplotlib, h5py, numpy"});
+  const int status = support::run_program({tools.python, "-c", "import matplotlib, h5py, numpy"});
   if (status == 127)
     throw std::runtime_error(fmt::format(
         "figures need Python 3 with matplotlib, h5py and numpy, but {} could not be run: "
@@ -84,7 +66,7 @@ FigureTools find_figure_tools() {
 void make_figures(const FigureTools& tools, const std::string& store_path,
                   const std::string& directory) {
   spdlog::info("figures: {} {} {} --out {}", tools.python, tools.script, store_path, directory);
-  const int status = run_program({tools.python, tools.script, store_path, "--out", directory});
+  const int status = support::run_program({tools.python, tools.script, store_path, "--out", directory});
   if (status != 0)
     throw std::runtime_error(
         fmt::format("the figure script {} failed (exit status {}); its message is above",

@@ -8,7 +8,6 @@
 // /usr/bin/python3: Debian's python3-matplotlib/python3-h5py/python3-numpy are for it).
 
 #include <string>
-#include <vector>
 
 namespace orowan::reduce {
 
@@ -24,8 +23,5 @@ FigureTools find_figure_tools();
 // Runs `python script STORE --out DIRECTORY` and waits; throws std::runtime_error if it fails.
 void make_figures(const FigureTools& tools, const std::string& store_path,
                   const std::string& directory);
-
-// Runs a program (no shell) and returns its exit status (127 if it could not be started).
-int run_program(const std::vector<std::string>& arguments);
 
 }  // namespace orowan::reduce

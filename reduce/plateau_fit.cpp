@@ -7,7 +7,7 @@
 #include <limits>
 #include <set>
 
-#include "reduce/linear_least_squares.hpp"
+#include "stats/linear_least_squares.hpp"
 
 namespace orowan::reduce {
 
@@ -75,7 +75,7 @@ PlateauFit fit_plateau(std::span<const ReducedRun> runs, const PlateauSelection&
     weights(k) = fit.weighted ? 1.0 / (run.mu_b_error * run.mu_b_error) : 1.0;
   }
   if (!fit.weighted) weights.setOnes();
-  const LinearFit linear = linear_least_squares(design, values, weights);
+  const stats::LinearFit linear = stats::linear_least_squares(design, values, weights);
   fit.determined = true;
   fit.mu_0 = linear.parameters(0);
   fit.mu_0_error = linear.errors(0);

@@ -5,7 +5,8 @@
 
 #include "kernel/tsuji_damping.hpp"
 #include "reduce/rate_variables.hpp"
-#include "reduce/steady_value.hpp"
+#include "stats/bulk_friction.hpp"
+#include "stats/steady_value.hpp"
 
 namespace orowan::reduce {
 
@@ -24,15 +25,15 @@ ReducedRun reduce_run(const ShearRun& run, const ShearSeries& series,
 
   const double fraction = settings.window_fraction;
   const std::size_t length = series.sigma_yy.size();
-  const std::size_t begin = steady_window_begin(length, fraction);
+  const std::size_t begin = stats::steady_window_begin(length, fraction);
   reduced.records = static_cast<std::int64_t>(length);
   reduced.window_records = static_cast<std::int64_t>(length - begin);
   reduced.window_start_strain = series.strain.at(begin);
 
-  const SteadyValue sigma_xx = steady_value(series.sigma_xx, fraction);
-  const SteadyValue sigma_yy = steady_value(series.sigma_yy, fraction);
-  const SteadyValue sigma_xy = steady_value(series.sigma_xy, fraction);
-  const SteadyValue deficit = steady_value(series.coordination_deficit, fraction);
+  const stats::SteadyValue sigma_xx = stats::steady_value(series.sigma_xx, fraction);
+  const stats::SteadyValue sigma_yy = stats::steady_value(series.sigma_yy, fraction);
+  const stats::SteadyValue sigma_xy = stats::steady_value(series.sigma_xy, fraction);
+  const stats::SteadyValue deficit = stats::steady_value(series.coordination_deficit, fraction);
   reduced.sigma_xx = sigma_xx.mean;
   reduced.sigma_xx_error = sigma_xx.error;
   reduced.sigma_yy = sigma_yy.mean;
@@ -58,8 +59,9 @@ ReducedRun reduce_run(const ShearRun& run, const ShearSeries& series,
   const bool confined = sigma_yy.mean > 0.0;
   if (confined) {
     // mu_b = -sigma_xy / sigma_yy: the ratio of the means, not the mean of the ratio.
-    const SteadyValue ratio = steady_ratio(series.sigma_xy, series.sigma_yy, fraction);
-    reduced.mu_b = -ratio.mean;
+    const stats::SteadyValue ratio =
+        stats::steady_bulk_friction(series.sigma_xy, series.sigma_yy, fraction);
+    reduced.mu_b = ratio.mean;
     reduced.mu_b_error = ratio.error;
     reduced.mu_b_block_size = static_cast<std::int64_t>(ratio.block_size);
     reduced.mu_b_error_reliable = ratio.reliable;

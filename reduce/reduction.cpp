@@ -92,8 +92,9 @@ Reduction fit_reduced_runs(std::vector<ReducedRun> runs, const ReductionOptions&
   return reduction;
 }
 
-Reduction reduce_store(const std::string& path, const ReductionOptions& options) {
-  const StoreReader store(path);
+Reduction reduce_store(const std::string& path, const ReductionOptions& options,
+                       const StoreReader::LegacyMaterial& legacy_material) {
+  const StoreReader store(path, legacy_material);
   const StoreRunCounts& counts = store.counts();
   spdlog::info("{}: {} shear runs done, {} pending, {} running, {} failed", path, counts.shear_done,
                counts.shear_pending, counts.shear_running, counts.shear_failed);

@@ -53,7 +53,9 @@ struct Reduction {
 Reduction fit_reduced_runs(std::vector<ReducedRun> runs, const ReductionOptions& options);
 
 // Reads the store at `path`, reduces every done shear run, then fit_reduced_runs.
-Reduction reduce_store(const std::string& path, const ReductionOptions& options);
+// `legacy_material` reads the material of stores older than the /campaign attributes.
+Reduction reduce_store(const std::string& path, const ReductionOptions& options,
+                       const StoreReader::LegacyMaterial& legacy_material = {});
 
 // Replaces /results/reduced in the store with the reduced table (one 1-D dataset per column,
 // reduced_columns.hpp) and records the settings, fits and collapse measures as attributes of

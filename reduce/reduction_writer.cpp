@@ -8,11 +8,11 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "engine/hdf5/dataset.hpp"
-#include "engine/hdf5/file.hpp"
-#include "engine/hdf5/property_list.hpp"
-#include "engine/store/store_layout.hpp"
-#include "reduce/hdf5_link.hpp"
+#include "hdf5/dataset.hpp"
+#include "hdf5/file.hpp"
+#include "hdf5/property_list.hpp"
+#include "store/store_layout.hpp"
+#include "hdf5/link.hpp"
 #include "reduce/reduced_columns.hpp"
 #include "reduce/reduction.hpp"
 
@@ -39,7 +39,7 @@ void write_column(const hdf5::Group& group, const ReducedColumn& column,
         if constexpr (std::is_same_v<Member, std::string>) {
           // Fixed-length strings as wide as the longest value (ids: 16; validity reasons: long).
           const std::vector<std::string> values = values_of(runs, member);
-          std::size_t width = engine::store_layout::id_width;
+          std::size_t width = store_layout::id_width;
           for (const std::string& value : values) width = std::max(width, value.size());
           const hdf5::Dataset dataset = hdf5::create_string_column(group, name, runs.size(), width);
           if (!runs.empty()) dataset.write_strings(0, values);

@@ -7,16 +7,15 @@
 #include <cstdint>
 #include <stdexcept>
 
-#include "engine/campaign/campaign.hpp"
-#include "engine/hdf5/dataset.hpp"
-#include "engine/hdf5/error.hpp"
-#include "engine/hdf5/object.hpp"
-#include "engine/hdf5/property_list.hpp"
-#include "engine/store/store_layout.hpp"
+#include "hdf5/dataset.hpp"
+#include "hdf5/error.hpp"
+#include "hdf5/object.hpp"
+#include "hdf5/property_list.hpp"
+#include "store/store_layout.hpp"
 
 namespace orowan::reduce {
 
-namespace layout = engine::store_layout;
+namespace layout = store_layout;
 
 namespace {
 
@@ -41,22 +40,39 @@ void require(const hdf5::File& file, const std::string& path, const std::string&
         store, path));
 }
 
+// The campaign's material, as validated when the campaign ran (its time step was judged then
+// too, so nothing is checked again here).
+kernel::Material read_material(const hdf5::File& file, const std::string& store,
+                               const StoreReader::LegacyMaterial& legacy_material) {
+  namespace attribute = layout::campaign_attribute;
+  const hdf5::Group campaign = hdf5::Group::open(file, layout::campaign);
+  if (hdf5::has_attribute(campaign, attribute::density)) {
+    kernel::Material material;
+    material.density = hdf5::read_real_attribute(campaign, attribute::density);
+    material.diameter = hdf5::read_real_attribute(campaign, attribute::diameter);
+    material.youngs_modulus = hdf5::read_real_attribute(campaign, attribute::youngs_modulus);
+    material.poisson_ratio = hdf5::read_real_attribute(campaign, attribute::poisson_ratio);
+    return material;
+  }
+  if (!legacy_material)
+    throw std::runtime_error(fmt::format(
+        "{}: {} has no material attributes (a store from an earlier orowan): reduce it with "
+        "`orowan reduce`, which reads the material from {}",
+        store, layout::campaign, layout::campaign_yaml));
+  const std::string yaml = hdf5::Dataset::open(file, layout::campaign_yaml).read_string();
+  return legacy_material(yaml, store + ":" + layout::campaign_yaml);
+}
+
 }  // namespace
 
-StoreReader::StoreReader(const std::string& path)
+StoreReader::StoreReader(const std::string& path, const LegacyMaterial& legacy_material)
     : path_(path),
       file_(hdf5::File::open(path, hdf5::File::Mode::read_only, hdf5::serial_file_access())) {
   require(file_, layout::campaign_yaml, path);
   require(file_, layout::runs, path);
   require(file_, layout::series, path);
 
-  // The material is the campaign's: the store keeps the campaign file verbatim. Its time step
-  // was judged when the campaign ran (`orowan run --allow-unstable-time-step` may have let it
-  // past the stability bound), so the bound is not checked again here.
-  const std::string yaml = hdf5::Dataset::open(file_, layout::campaign_yaml).read_string();
-  material_ = engine::parse_campaign(yaml, path + ":" + layout::campaign_yaml,
-                                     /*allow_unstable_time_step=*/true)
-                  .material;
+  material_ = read_material(file_, path, legacy_material);
 
   const hdf5::Group table = hdf5::Group::open(file_, layout::runs);
   const std::vector<std::string> ids = hdf5::Dataset::open(table, "id").read_strings();

@@ -4,10 +4,11 @@
 // after the campaign (or on a copy of a running one; HDF5_USE_FILE_LOCKING=FALSE).
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
-#include "engine/hdf5/file.hpp"
+#include "hdf5/file.hpp"
 #include "kernel/material.hpp"
 #include "reduce/shear_run.hpp"
 
@@ -20,9 +21,15 @@ struct StoreRunCounts {
 
 class StoreReader {
  public:
+  // The material of a store written before /campaign held it as attributes, from the campaign
+  // YAML kept in the store (`where` names it for error messages). The reducer has no YAML
+  // parser of its own: `orowan reduce` passes the engine's.
+  using LegacyMaterial =
+      std::function<kernel::Material(const std::string& yaml, const std::string& where)>;
+
   // Opens `path` read-only; throws hdf5::Error or std::runtime_error naming the store and what
   // is missing if it is not an orowan store.
-  explicit StoreReader(const std::string& path);
+  explicit StoreReader(const std::string& path, const LegacyMaterial& legacy_material = {});
 
   const std::string& path() const { return path_; }
   const kernel::Material& material() const { return material_; }

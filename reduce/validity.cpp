@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "kernel/stability.hpp"
-#include "reduce/steady_value.hpp"
+#include "stats/steady_value.hpp"
 
 namespace orowan::reduce {
 namespace {
@@ -67,9 +67,9 @@ Validity assess_validity(const ShearRun& run, const ShearSeries& series, std::si
     mismatch[k] = traction_to_virial * traction[k] + yx[k];
     asymmetry[k] = xy[k] - yx[k];
   }
-  const SteadyValue wall = steady_ratio(traction, yy, 1.0);
-  const SteadyValue wall_mismatch = steady_ratio(mismatch, yy, 1.0);
-  const SteadyValue stress_asymmetry = steady_ratio(asymmetry, yy, 1.0);
+  const stats::SteadyValue wall = stats::steady_ratio(traction, yy, 1.0);
+  const stats::SteadyValue wall_mismatch = stats::steady_ratio(mismatch, yy, 1.0);
+  const stats::SteadyValue stress_asymmetry = stats::steady_ratio(asymmetry, yy, 1.0);
   validity.mu_b_wall = wall.mean;
   validity.mu_b_wall_error = wall.error;
   validity.wall_mismatch = wall_mismatch.mean;
@@ -84,7 +84,7 @@ Validity assess_validity(const ShearRun& run, const ShearSeries& series, std::si
   validity.rotational_energy_fraction = kinetic_sum > 0.0 ? rotational_sum / kinetic_sum : 0.0;
 
   // A consistency measure passes when it is within its noise or small against mu_b.
-  const auto passes = [&](const SteadyValue& value, double relative, double absolute) {
+  const auto passes = [&](const stats::SteadyValue& value, double relative, double absolute) {
     const double tolerance =
         std::max({thresholds.error_multiple * value.error, relative * std::abs(mu_b), absolute});
     return std::abs(value.mean) <= tolerance;

@@ -8,7 +8,7 @@
 #include "engine/campaign/dislocation_speeds.hpp"
 #include "engine/campaign/run_plan.hpp"
 #include "kernel/bicrystal.hpp"
-#include "reduce/steady_value.hpp"
+#include "stats/steady_value.hpp"
 
 namespace orowan::engine {
 namespace {
@@ -24,11 +24,11 @@ long steps_at_least(double steps) {
 }
 
 // (b): fewest records whose final window_fraction holds 2 x minimum_half_window of them, with
-// the window the stopping rule takes (the reducer's, reduce::steady_window_begin).
+// the window the stopping rule takes (the reducer's, stats::steady_window_begin).
 long records_for_steady_window(double window_fraction) {
   const std::size_t needed = 2 * minimum_half_window;
   const auto window = [&](std::size_t records) {
-    return records - reduce::steady_window_begin(records, window_fraction);
+    return records - stats::steady_window_begin(records, window_fraction);
   };
   auto records = static_cast<std::size_t>(std::ceil(static_cast<double>(needed) / window_fraction));
   while (records > needed && window(records - 1) >= needed) --records;

@@ -9,7 +9,7 @@
 //   (a) its strain reaches min_strain:       steps >= min_strain / (shear_rate dt),
 //   (b) the final window_fraction of its series holds 2 x 16 records, the fewest for which the
 //       drift test calls the window steady (minimum_half_window, stopping_rule.cpp): the
-//       first record count R with ceil(window_fraction R) >= 32 (reduce::steady_window_begin),
+//       first record count R with ceil(window_fraction R) >= 32 (stats::steady_window_begin),
 //       steps >= R record_interval,
 //   (c) and it stops only at a check step, a multiple of check_interval.
 // Past those, its mu_b must be known, which this model takes as the window spanning at least

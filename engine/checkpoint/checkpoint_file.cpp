@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "engine/hdf5/dataset.hpp"
-#include "engine/hdf5/error.hpp"
-#include "engine/hdf5/file.hpp"
+#include "hdf5/dataset.hpp"
+#include "hdf5/error.hpp"
+#include "hdf5/file.hpp"
 
 namespace orowan::engine {
 namespace {

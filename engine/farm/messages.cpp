@@ -5,7 +5,7 @@
 #include <string>
 #include <thread>
 
-#include "engine/store/store_layout.hpp"
+#include "store/store_layout.hpp"
 
 namespace orowan::engine::messages {
 namespace {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "engine/campaign/run_plan.hpp"
-#include "engine/store/store_layout.hpp"
+#include "store/store_layout.hpp"
 
 namespace orowan::engine {
 

@@ -3,7 +3,8 @@
 #include <cmath>
 #include <cstddef>
 
-#include "reduce/steady_value.hpp"
+#include "stats/bulk_friction.hpp"
+#include "stats/steady_value.hpp"
 
 namespace orowan::engine {
 namespace {
@@ -26,24 +27,24 @@ MuBEstimate estimate_mu_b(std::span<const double> sigma_xy, std::span<const doub
                           double window_fraction) {
   MuBEstimate estimate;
   const std::size_t length = sigma_yy.size();
-  const std::size_t begin = reduce::steady_window_begin(length, window_fraction);
+  const std::size_t begin = stats::steady_window_begin(length, window_fraction);
   const std::size_t window = length - begin;
   if (window < 2) return estimate;
   const std::span<const double> xy = sigma_xy.subspan(begin), yy = sigma_yy.subspan(begin);
 
   // The reducer's mu_b and its error (reduce/reduced_run.cpp): the ratio over the window.
-  const reduce::SteadyValue ratio = reduce::steady_ratio(xy, yy, /*fraction=*/1.0);
-  estimate.mu_b = -ratio.mean;
+  const stats::SteadyValue ratio = stats::steady_bulk_friction(xy, yy, /*fraction=*/1.0);
+  estimate.mu_b = ratio.mean;
   estimate.error = ratio.error;
   estimate.relative_error = ratio.error / std::abs(estimate.mu_b);
   if (window < 2 * minimum_half_window) return estimate;
 
-  const reduce::SteadyValue normal = reduce::steady_value(yy, /*fraction=*/1.0);
+  const stats::SteadyValue normal = stats::steady_value(yy, /*fraction=*/1.0);
   const std::size_t half = window / 2;
-  const reduce::SteadyValue first =
-      reduce::steady_ratio(xy.first(half), yy.first(half), /*fraction=*/1.0);
-  const reduce::SteadyValue second =
-      reduce::steady_ratio(xy.last(window - half), yy.last(window - half), /*fraction=*/1.0);
+  const stats::SteadyValue first =
+      stats::steady_bulk_friction(xy.first(half), yy.first(half), /*fraction=*/1.0);
+  const stats::SteadyValue second =
+      stats::steady_bulk_friction(xy.last(window - half), yy.last(window - half), /*fraction=*/1.0);
   const double drift = std::abs(first.mean - second.mean);
   const double drift_error = std::hypot(first.error, second.error);
   estimate.steady =

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "engine/store/store_layout.hpp"
+#include "store/store_layout.hpp"
 #include "kernel/observables.hpp"
 
 namespace orowan::engine {

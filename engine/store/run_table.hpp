@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "engine/campaign/run_plan.hpp"
-#include "engine/hdf5/dataset.hpp"
-#include "engine/hdf5/object.hpp"
-#include "engine/store/store_layout.hpp"
+#include "hdf5/dataset.hpp"
+#include "hdf5/object.hpp"
+#include "store/store_layout.hpp"
 
 namespace orowan::engine {
 

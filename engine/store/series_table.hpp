@@ -6,7 +6,7 @@
 #include <array>
 #include <cstddef>
 
-#include "engine/hdf5/dataset.hpp"
+#include "hdf5/dataset.hpp"
 #include "engine/store/recorded_series.hpp"
 
 namespace orowan::engine {

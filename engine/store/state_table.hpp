@@ -7,9 +7,9 @@
 #include <cstddef>
 #include <string>
 
-#include "engine/hdf5/dataset.hpp"
+#include "hdf5/dataset.hpp"
 #include "engine/store/particle_state.hpp"
-#include "engine/store/store_layout.hpp"
+#include "store/store_layout.hpp"
 
 namespace orowan::engine {
 

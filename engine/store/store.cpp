@@ -1,3 +1,4 @@
+#include "engine/store/campaign_attributes.hpp"
 #include "engine/store/store.hpp"
 
 #include <fmt/format.h>
@@ -6,7 +7,7 @@
 
 #include "engine/campaign/cost_model.hpp"
 #include "engine/campaign/run_identity.hpp"
-#include "engine/hdf5/error.hpp"
+#include "hdf5/error.hpp"
 #include "engine/mpi/communicator.hpp"
 #include "engine/store/mpi_io_layer.hpp"
 #include "engine/store/utc_time.hpp"
@@ -92,6 +93,7 @@ Store Store::create(MPI_Comm communicator, const std::string& path, const Campai
   hdf5::write_attribute(file, "campaign_hash", engine::campaign_hash(campaign));
   const hdf5::Dataset yaml =
       hdf5::create_string_scalar(file, layout::campaign_yaml, campaign.source_text.size());
+  write_campaign_attributes(hdf5::Group::open(file, layout::campaign), campaign);
 
   const hdf5::Group provenance = hdf5::Group::create(file, layout::provenance);
   hdf5::write_attribute(provenance, "program_version", std::string(OROWAN_VERSION));

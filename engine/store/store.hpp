@@ -18,7 +18,7 @@
 
 #include "engine/campaign/campaign.hpp"
 #include "engine/campaign/run_plan.hpp"
-#include "engine/hdf5/file.hpp"
+#include "hdf5/file.hpp"
 #include "engine/store/run_table.hpp"
 #include "engine/store/series_table.hpp"
 #include "engine/store/state_table.hpp"

@@ -3,5 +3,5 @@
 # AR(1) series with a known error, and the step budget. No simulation is run (the report
 # itself is a benchmark: bench/accuracy.md).
 add_executable(accuracy_tests accuracy_statistics_test.cpp accuracy_plan_test.cpp)
-target_link_libraries(accuracy_tests PRIVATE orowan_reduce GTest::gtest_main)
+target_link_libraries(accuracy_tests PRIVATE orowan_reduce orowan_engine GTest::gtest_main)
 gtest_discover_tests(accuracy_tests PROPERTIES LABELS accuracy DISCOVERY_TIMEOUT 60)

@@ -15,13 +15,13 @@
 #include <random>
 #include <vector>
 
-#include "tests/reduce/ar1.hpp"
+#include "tests/stats/ar1.hpp"
 
 namespace orowan::bench {
 namespace {
 
-reduce::SteadyValue value(double mean, double error) {
-  reduce::SteadyValue v;
+stats::SteadyValue value(double mean, double error) {
+  stats::SteadyValue v;
   v.mean = mean;
   v.error = error;
   return v;
@@ -69,7 +69,7 @@ struct ConstructedRun {
     for (std::size_t t = 0; t < records; ++t) {
       series.strain.push_back(record_strain * static_cast<double>(t + 1));
       series.sigma_yy.push_back(pressure);
-      series.minus_sigma_xy.push_back(pressure * (mu0 + noise[t]));
+      series.sigma_xy.push_back(-pressure * (mu0 + noise[t]));
       series.coordination_deficit.push_back(15.0 + 10.0 * noise[t]);
     }
   }
@@ -104,7 +104,7 @@ TEST(RunLengthStudy, WindowsAndErrorsOfEveryPrefixMatchTheExactAr1Values) {
     EXPECT_NEAR(p.steady.window_strain, ConstructedRun::record_strain * window, 1e-9);
     const double exact = reduce::testing::ar1_mean_standard_error(window, ConstructedRun::phi,
                                                                   ConstructedRun::noise_sd);
-    const reduce::SteadyValue& mu = p.steady.stress_ratio;
+    const stats::SteadyValue& mu = p.steady.stress_ratio;
     EXPECT_TRUE(mu.reliable) << "prefix " << prefix;
     EXPECT_NEAR(mu.error / exact, 1.0, 0.35) << "prefix " << prefix << " window " << window;
     EXPECT_NEAR(mu.mean, ConstructedRun::mu0, 4.0 * exact);

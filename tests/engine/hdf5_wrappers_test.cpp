@@ -10,9 +10,9 @@
 #include <limits>
 #include <vector>
 
-#include "engine/hdf5/dataset.hpp"
-#include "engine/hdf5/error.hpp"
-#include "engine/hdf5/file.hpp"
+#include "hdf5/dataset.hpp"
+#include "hdf5/error.hpp"
+#include "hdf5/file.hpp"
 
 namespace orowan::hdf5 {
 namespace {

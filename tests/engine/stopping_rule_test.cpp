@@ -19,8 +19,8 @@
 #include <random>
 #include <vector>
 
-#include "../reduce/ar1.hpp"
-#include "reduce/steady_value.hpp"
+#include "tests/stats/ar1.hpp"
+#include "stats/steady_value.hpp"
 
 namespace orowan::engine {
 namespace {
@@ -83,11 +83,11 @@ TEST(StoppingRule, StationarySeriesGivesTheKnownMeanAndError) {
 }
 
 TEST(StoppingRule, IsTheReducersEstimate) {
-  // One formula: mu_b and its error are reduce::steady_ratio's, bit for bit
+  // One formula: mu_b and its error are stats::steady_ratio's, bit for bit
   // (reduce/reduced_run.cpp: mu_b = -ratio.mean, mu_b_error = ratio.error).
   const Stresses s = stationary(999, 12);
   for (const double fraction : {0.2, 0.5, 1.0}) {
-    const reduce::SteadyValue ratio = reduce::steady_ratio(s.sigma_xy, s.sigma_yy, fraction);
+    const stats::SteadyValue ratio = stats::steady_ratio(s.sigma_xy, s.sigma_yy, fraction);
     const MuBEstimate estimate = estimate_mu_b(s.sigma_xy, s.sigma_yy, fraction);
     EXPECT_EQ(estimate.mu_b, -ratio.mean) << fraction;
     EXPECT_EQ(estimate.error, ratio.error) << fraction;

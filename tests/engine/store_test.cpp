@@ -14,7 +14,7 @@
 
 #include "engine/campaign/campaign.hpp"
 #include "engine/campaign/run_plan.hpp"
-#include "engine/hdf5/dataset.hpp"
+#include "hdf5/dataset.hpp"
 #include "engine/store/store_extension.hpp"
 #include "tiny_campaign_text.hpp"
 

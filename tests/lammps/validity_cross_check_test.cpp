@@ -19,7 +19,7 @@
 #include <cmath>
 
 #include "kernel/simulation.hpp"
-#include "reduce/steady_value.hpp"
+#include "stats/steady_value.hpp"
 #include "reduce/validity.hpp"
 #include "reference/lammps_run.hpp"
 
@@ -71,8 +71,8 @@ reduce::Validity lammps_verdict(double time_step_fraction, long steps, long inte
   run.length = relaxed.box().length;
   run.height = relaxed.box().height;
   run.depth = scene.material.diameter;
-  const std::size_t begin = reduce::steady_window_begin(series.sigma_yy.size(), 0.5);
-  const reduce::SteadyValue ratio = reduce::steady_ratio(series.sigma_xy, series.sigma_yy, 0.5);
+  const std::size_t begin = stats::steady_window_begin(series.sigma_yy.size(), 0.5);
+  const stats::SteadyValue ratio = stats::steady_ratio(series.sigma_xy, series.sigma_yy, 0.5);
   const reduce::Validity v =
       reduce::assess_validity(run, series, begin, -ratio.mean, scene.material);
   ::testing::Test::RecordProperty("mu_b", fmt::format("{:.4g}", -ratio.mean));

@@ -5,22 +5,20 @@
 #  reduce_figures_*    `orowan reduce` with the figure script on a synthetic campaign store;
 #                      every expected figure file exists and is non-empty
 add_executable(reduce_tests
-  block_average_test.cpp
   collapse_test.cpp
   empirical_fit_test.cpp
-  reduced_run_test.cpp
-  steady_value_test.cpp)
+  reduced_run_test.cpp)
 target_link_libraries(reduce_tests PRIVATE orowan_reduce GTest::gtest_main)
 gtest_discover_tests(reduce_tests PROPERTIES LABELS reduce DISCOVERY_TIMEOUT 60)
 
 # The verdict and the measured dislocation on short real shear runs of the kernel.
 add_executable(reduce_sheared_crystal_tests validity_test.cpp dislocation_glide_test.cpp)
-target_link_libraries(reduce_sheared_crystal_tests PRIVATE orowan_reduce GTest::gtest_main)
+target_link_libraries(reduce_sheared_crystal_tests PRIVATE orowan_reduce orowan_engine GTest::gtest_main)
 target_include_directories(reduce_sheared_crystal_tests PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(reduce_sheared_crystal_tests PROPERTIES LABELS reduce DISCOVERY_TIMEOUT 60)
 
 add_library(orowan_reduce_synthetic_store STATIC synthetic_store.cpp)
-target_link_libraries(orowan_reduce_synthetic_store PUBLIC orowan_reduce)
+target_link_libraries(orowan_reduce_synthetic_store PUBLIC orowan_reduce orowan_engine)
 add_executable(reduce_store_tests store_reduction_test.cpp mpi_test_main.cpp)
 target_link_libraries(reduce_store_tests PRIVATE orowan_reduce_synthetic_store GTest::gtest)
 gtest_discover_tests(reduce_store_tests PROPERTIES LABELS reduce DISCOVERY_TIMEOUT 60)

@@ -22,7 +22,7 @@ struct ShearedCrystal {
 inline const std::vector<double>& column(const engine::RecordedSeries& recorded,
                                          std::string_view name) {
   for (std::size_t k = 0; k < engine::observable_count; ++k)
-    if (engine::store_layout::observables[k] == name) return recorded.columns[k];
+    if (store_layout::observables[k] == name) return recorded.columns[k];
   throw std::logic_error("no observable " + std::string(name));
 }
 

@@ -13,12 +13,12 @@
 #include <random>
 #include <sstream>
 
-#include "engine/hdf5/dataset.hpp"
-#include "engine/hdf5/file.hpp"
-#include "engine/hdf5/object.hpp"
-#include "engine/hdf5/property_list.hpp"
+#include "hdf5/dataset.hpp"
+#include "hdf5/file.hpp"
+#include "hdf5/object.hpp"
+#include "hdf5/property_list.hpp"
 #include "reduce/reduction.hpp"
-#include "tests/reduce/ar1.hpp"
+#include "tests/stats/ar1.hpp"
 #include "tests/reduce/synthetic_store.hpp"
 
 namespace orowan::reduce {

@@ -18,7 +18,7 @@
 #include "kernel/material.hpp"
 #include "kernel/tsuji_damping.hpp"
 #include "reduce/empirical_fit.hpp"
-#include "tests/reduce/ar1.hpp"
+#include "tests/stats/ar1.hpp"
 #include "tests/reduce/synthetic_store.hpp"
 
 namespace {

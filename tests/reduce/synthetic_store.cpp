@@ -9,13 +9,13 @@
 #include "engine/campaign/campaign.hpp"
 #include "engine/store/particle_state.hpp"
 #include "engine/store/store.hpp"
-#include "engine/store/store_layout.hpp"
+#include "store/store_layout.hpp"
 #include "kernel/simulation.hpp"
 
 namespace orowan::reduce::testing {
 
 std::size_t observable_index(std::string_view name) {
-  const auto& names = engine::store_layout::observables;
+  const auto& names = store_layout::observables;
   const auto found = std::find(names.begin(), names.end(), name);
   if (found == names.end())
     throw std::invalid_argument("no observable '" + std::string(name) + "' in the store layout");

@@ -17,7 +17,7 @@
 
 #include <cmath>
 
-#include "reduce/steady_value.hpp"
+#include "stats/steady_value.hpp"
 #include "tests/reduce/sheared_crystal.hpp"
 
 namespace orowan::reduce::test {
@@ -32,8 +32,8 @@ kernel::Scene scene_of(double alpha, double restitution, double time_step) {
 }
 
 Validity verdict_of(const ShearedCrystal& crystal) {
-  const std::size_t begin = steady_window_begin(crystal.series.sigma_yy.size(), 0.5);
-  const SteadyValue ratio = steady_ratio(crystal.series.sigma_xy, crystal.series.sigma_yy, 0.5);
+  const std::size_t begin = stats::steady_window_begin(crystal.series.sigma_yy.size(), 0.5);
+  const stats::SteadyValue ratio = stats::steady_ratio(crystal.series.sigma_xy, crystal.series.sigma_yy, 0.5);
   const Validity v =
       assess_validity(crystal.run, crystal.series, begin, -ratio.mean, kernel::Material{});
   std::printf(

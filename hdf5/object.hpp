@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "engine/hdf5/handle.hpp"
+#include "hdf5/handle.hpp"
 
 namespace orowan::hdf5 {
 

@@ -1,6 +1,6 @@
-#include "engine/hdf5/property_list.hpp"
+#include "hdf5/property_list.hpp"
 
-#include "engine/hdf5/error.hpp"
+#include "hdf5/error.hpp"
 
 namespace orowan::hdf5 {
 

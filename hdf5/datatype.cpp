@@ -1,8 +1,8 @@
-#include "engine/hdf5/datatype.hpp"
+#include "hdf5/datatype.hpp"
 
 #include <algorithm>
 
-#include "engine/hdf5/error.hpp"
+#include "hdf5/error.hpp"
 
 namespace orowan::hdf5 {
 

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "engine/hdf5/handle.hpp"
+#include "hdf5/handle.hpp"
 
 namespace orowan::hdf5 {
 

@@ -1,14 +1,14 @@
 // Steady values over the final window and the delta-method error of a ratio of means
 // (reduce/steady_value.hpp).
 
-#include "reduce/steady_value.hpp"
+#include "stats/steady_value.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "tests/reduce/ar1.hpp"
+#include "tests/stats/ar1.hpp"
 
 namespace orowan::reduce {
 namespace {
@@ -17,12 +17,12 @@ using testing::ar1_mean_standard_error;
 using testing::ar1_series;
 
 TEST(SteadyWindow, IsTheFinalFractionRoundedUpAndAtLeastTwo) {
-  EXPECT_EQ(steady_window_begin(100, 0.2), 80u);
-  EXPECT_EQ(steady_window_begin(101, 0.2), 80u);  // ceil(20.2) = 21 kept
-  EXPECT_EQ(steady_window_begin(5, 0.2), 3u);     // ceil(1) = 1 -> at least 2 kept
-  EXPECT_EQ(steady_window_begin(10, 1.0), 0u);
-  EXPECT_THROW(steady_window_begin(10, 0.0), std::invalid_argument);
-  EXPECT_THROW(steady_window_begin(10, 1.5), std::invalid_argument);
+  EXPECT_EQ(stats::steady_window_begin(100, 0.2), 80u);
+  EXPECT_EQ(stats::steady_window_begin(101, 0.2), 80u);  // ceil(20.2) = 21 kept
+  EXPECT_EQ(stats::steady_window_begin(5, 0.2), 3u);     // ceil(1) = 1 -> at least 2 kept
+  EXPECT_EQ(stats::steady_window_begin(10, 1.0), 0u);
+  EXPECT_THROW(stats::steady_window_begin(10, 0.0), std::invalid_argument);
+  EXPECT_THROW(stats::steady_window_begin(10, 1.5), std::invalid_argument);
 }
 
 // A transient (a ramp from 0) over the first 80% and a constant plus AR(1) noise after: the
@@ -35,7 +35,7 @@ TEST(SteadyValue, AveragesOnlyTheFinalWindow) {
   std::vector<double> series = ar1_series(n, phi, sigma, random);
   for (std::size_t t = 0; t < n; ++t)
     series[t] += t < n - window ? constant * static_cast<double>(t) / (n - window) : constant;
-  const SteadyValue value = steady_value(series, 0.2);
+  const stats::SteadyValue value = stats::steady_value(series, 0.2);
   const double exact = ar1_mean_standard_error(window, phi, sigma);
   EXPECT_NEAR(value.mean, constant, 4.0 * exact);
   EXPECT_TRUE(value.reliable);
@@ -65,7 +65,7 @@ TEST(SteadyRatio, DeltaMethodErrorIncludesTheCorrelationOfNumeratorAndDenominato
       sigma_yy[t] = pressure + a[t];
       sigma_xy[t] = -mu0 * sigma_yy[t] + b[t];
     }
-    const SteadyValue ratio = steady_ratio(sigma_xy, sigma_yy, 1.0);
+    const stats::SteadyValue ratio = stats::steady_ratio(sigma_xy, sigma_yy, 1.0);
     sum_error += ratio.error;
     const double deviation = -ratio.mean - mu0;
     sum_square_deviation += deviation * deviation;

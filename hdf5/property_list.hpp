@@ -12,7 +12,7 @@
 
 #include <optional>
 
-#include "engine/hdf5/handle.hpp"
+#include "hdf5/handle.hpp"
 
 namespace orowan::hdf5 {
 

@@ -1,4 +1,4 @@
-#include "engine/hdf5/dataset.hpp"
+#include "hdf5/dataset.hpp"
 
 #include <fmt/format.h>
 
@@ -7,7 +7,7 @@
 #include <functional>
 #include <numeric>
 
-#include "engine/hdf5/error.hpp"
+#include "hdf5/error.hpp"
 
 namespace orowan::hdf5 {
 

@@ -21,7 +21,7 @@
 #include <span>
 #include <vector>
 
-namespace orowan::reduce {
+namespace orowan::stats {
 
 struct BlockingLevel {
   std::size_t block_size = 0;   // samples per block, 2^k
@@ -51,4 +51,4 @@ struct BlockingSettings {
 // Throws std::invalid_argument otherwise.
 BlockAverage block_average(std::span<const double> samples, const BlockingSettings& settings = {});
 
-}  // namespace orowan::reduce
+}  // namespace orowan::stats

@@ -1,11 +1,11 @@
-#include "hdf5_link.hpp"
+#include "hdf5/link.hpp"
 
 #include <fmt/format.h>
 #include <hdf5.h>
 
-#include "engine/hdf5/error.hpp"
+#include "hdf5/error.hpp"
 
-namespace orowan::reduce {
+namespace orowan::hdf5 {
 
 void remove_if_exists(const hdf5::Object& location, const std::string& path) {
   if (!hdf5::exists(location, path)) return;
@@ -13,4 +13,4 @@ void remove_if_exists(const hdf5::Object& location, const std::string& path) {
                      fmt::format("remove '{}'", path));
 }
 
-}  // namespace orowan::reduce
+}  // namespace orowan::hdf5

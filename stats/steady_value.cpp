@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace orowan::reduce {
+namespace orowan::stats {
 
 namespace {
 
@@ -46,4 +46,4 @@ SteadyValue steady_ratio(std::span<const double> numerator, std::span<const doub
   return value;
 }
 
-}  // namespace orowan::reduce
+}  // namespace orowan::stats

@@ -6,8 +6,8 @@
 
 #include <string>
 
-#include "engine/hdf5/object.hpp"
-#include "engine/hdf5/property_list.hpp"
+#include "hdf5/object.hpp"
+#include "hdf5/property_list.hpp"
 
 namespace orowan::hdf5 {
 

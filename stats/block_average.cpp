@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace orowan::reduce {
+namespace orowan::stats {
 
 namespace {
 
@@ -82,4 +82,4 @@ BlockAverage block_average(std::span<const double> samples, const BlockingSettin
   return result;
 }
 
-}  // namespace orowan::reduce
+}  // namespace orowan::stats

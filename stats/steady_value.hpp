@@ -9,9 +9,9 @@
 #include <cstddef>
 #include <span>
 
-#include "reduce/block_average.hpp"
+#include "stats/block_average.hpp"
 
-namespace orowan::reduce {
+namespace orowan::stats {
 
 struct SteadyValue {
   double mean = 0.0;
@@ -35,4 +35,4 @@ SteadyValue steady_value(std::span<const double> series, double fraction);
 SteadyValue steady_ratio(std::span<const double> numerator, std::span<const double> denominator,
                          double fraction);
 
-}  // namespace orowan::reduce
+}  // namespace orowan::stats

@@ -1,7 +1,7 @@
 // Block averaging (reduce/block_average.hpp) against AR(1) noise, whose standard error of the
 // mean is known exactly (tests/reduce/ar1.hpp).
 
-#include "reduce/block_average.hpp"
+#include "stats/block_average.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "tests/reduce/ar1.hpp"
+#include "tests/stats/ar1.hpp"
 
 namespace orowan::reduce {
 namespace {
@@ -24,7 +24,7 @@ using testing::ar1_series;
 TEST(BlockAverage, WhiteNoiseGivesSigmaOverRootN) {
   std::mt19937_64 random(1);
   const std::vector<double> series = ar1_series(16384, 0.0, 1.0, random);
-  const BlockAverage blocks = block_average(series);
+  const stats::BlockAverage blocks = stats::block_average(series);
   EXPECT_TRUE(blocks.reliable);
   const double exact = 1.0 / 128.0;
   EXPECT_NEAR(blocks.standard_error, exact, 3.0 * blocks.error_of_error + 0.02 * exact);
@@ -55,7 +55,7 @@ TEST(BlockAverage, Ar1EnsembleMatchesTheExactStandardError) {
   for (int k = 0; k < ensemble; ++k) {
     std::vector<double> series = ar1_series(n, phi, sigma, random);
     for (double& value : series) value += constant;
-    const BlockAverage blocks = block_average(series);
+    const stats::BlockAverage blocks = stats::block_average(series);
     ASSERT_TRUE(blocks.reliable);
     EXPECT_GE(blocks.block_size, 64u);  // well beyond tau_int: the plateau, not the rise
     sum_error += blocks.standard_error;
@@ -77,7 +77,7 @@ TEST(BlockAverage, Ar1EnsembleMatchesTheExactStandardError) {
 TEST(BlockAverage, ShortCorrelatedSeriesIsFlaggedUnreliable) {
   std::mt19937_64 random(7);
   const std::vector<double> series = ar1_series(40, 0.95, 1.0, random);
-  const BlockAverage blocks = block_average(series);
+  const stats::BlockAverage blocks = stats::block_average(series);
   EXPECT_FALSE(blocks.reliable);
   EXPECT_GT(blocks.standard_error, 0.0);
   EXPECT_GE(blocks.block_count, 4u);  // the fallback keeps at least 4 blocks
@@ -85,16 +85,16 @@ TEST(BlockAverage, ShortCorrelatedSeriesIsFlaggedUnreliable) {
 
 TEST(BlockAverage, ConstantSeriesHasZeroError) {
   const std::vector<double> series(100, 3.25);
-  const BlockAverage blocks = block_average(series);
+  const stats::BlockAverage blocks = stats::block_average(series);
   EXPECT_DOUBLE_EQ(blocks.mean, 3.25);
   EXPECT_DOUBLE_EQ(blocks.standard_error, 0.0);
 }
 
 TEST(BlockAverage, RejectsTooFewOrNonFiniteSamples) {
   const std::vector<double> one{1.0};
-  EXPECT_THROW(block_average(one), std::invalid_argument);
+  EXPECT_THROW(stats::block_average(one), std::invalid_argument);
   const std::vector<double> with_nan{1.0, std::nan(""), 2.0};
-  EXPECT_THROW(block_average(with_nan), std::invalid_argument);
+  EXPECT_THROW(stats::block_average(with_nan), std::invalid_argument);
 }
 
 }  // namespace

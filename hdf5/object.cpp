@@ -1,13 +1,13 @@
-#include "engine/hdf5/object.hpp"
+#include "hdf5/object.hpp"
 
 #include <fmt/format.h>
 
 #include <vector>
 
-#include "engine/hdf5/dataspace.hpp"
-#include "engine/hdf5/datatype.hpp"
-#include "engine/hdf5/error.hpp"
-#include "engine/hdf5/property_list.hpp"
+#include "hdf5/dataspace.hpp"
+#include "hdf5/datatype.hpp"
+#include "hdf5/error.hpp"
+#include "hdf5/property_list.hpp"
 
 namespace orowan::hdf5 {
 

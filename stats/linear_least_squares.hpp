@@ -9,7 +9,7 @@
 
 #include <Eigen/Dense>
 
-namespace orowan::reduce {
+namespace orowan::stats {
 
 struct LinearFit {
   Eigen::VectorXd parameters;
@@ -29,4 +29,4 @@ LinearFit linear_least_squares(const Eigen::MatrixXd& design, const Eigen::Vecto
 // number is the square of J's. Throws std::invalid_argument if J is rank deficient.
 Eigen::MatrixXd parameter_covariance(const Eigen::MatrixXd& jacobian, double residual_variance);
 
-}  // namespace orowan::reduce
+}  // namespace orowan::stats

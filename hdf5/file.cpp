@@ -1,8 +1,8 @@
-#include "engine/hdf5/file.hpp"
+#include "hdf5/file.hpp"
 
 #include <fmt/format.h>
 
-#include "engine/hdf5/error.hpp"
+#include "hdf5/error.hpp"
 
 namespace orowan::hdf5 {
 

@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <type_traits>
 
-#include "engine/hdf5/handle.hpp"
+#include "hdf5/handle.hpp"
 
 namespace orowan::hdf5 {
 

@@ -5,11 +5,11 @@
 
 #include <string>
 
-#include "engine/hdf5/object.hpp"
+#include "hdf5/object.hpp"
 
-namespace orowan::reduce {
+namespace orowan::hdf5 {
 
 // Unlinks `path` (relative to `location`) if it exists; throws hdf5::Error if that fails.
 void remove_if_exists(const hdf5::Object& location, const std::string& path);
 
-}  // namespace orowan::reduce
+}  // namespace orowan::hdf5

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace orowan::reduce {
+namespace orowan::stats {
 
 namespace {
 
@@ -57,4 +57,4 @@ LinearFit linear_least_squares(const Eigen::MatrixXd& design, const Eigen::Vecto
   return fit;
 }
 
-}  // namespace orowan::reduce
+}  // namespace orowan::stats

@@ -1,0 +1,13 @@
+#pragma once
+// Running another program (the figure script, LAMMPS in the benchmarks) without a shell.
+
+#include <string>
+#include <vector>
+
+namespace orowan::support {
+
+// Runs `arguments[0]` (looked up on PATH) with the given arguments, waits for it, and returns
+// its exit status: 127 if it could not be started, 128 + N if it was killed by signal N.
+int run_program(const std::vector<std::string>& arguments);
+
+}  // namespace orowan::support
