@@ -48,6 +48,9 @@ int run(const engine::CampaignRunOptions& options) {
   } catch (const engine::ForeignStore& error) {
     report(error);
     return bad_input;
+  } catch (const engine::OtherBuildStore& error) {
+    report(error);
+    return bad_input;
   } catch (const engine::StoreError& error) {
     report(error);
     return bad_input;
@@ -79,6 +82,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
   command->add_flag("--allow-unstable-time-step", options->allow_unstable_time_step,
                     "accept a time step above the stability bound (the blow-up detector still "
                     "watches every run and marks a run that blows up as failed)");
+  command->add_flag("--allow-other-build", options->allow_other_build,
+                    "resume or extend a store written by another build of orowan (refused by "
+                    "default: its runs would not continue bit for bit); recorded in "
+                    "/provenance/continued_by");
   command->callback([options, &exit_code] { exit_code = run(*options); });
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/parameter_validators.hpp"
 #include "hdf5/dataset.hpp"
 #include "hdf5/file.hpp"
 #include "engine/store/recorded_series.hpp"
@@ -159,25 +160,25 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
       "simulate", "One relaxation and one shear run of the bicrystal (no MPI, no campaign).");
   kernel::Scene& scene = options->scene;
   command->add_option("--cells-x", scene.shape.cells_x, "N_x, columns of the lower half")
-      ->check(CLI::PositiveNumber)
+      ->check(in_range(kernel::parameter::cells_x))
       ->capture_default_str();
   command->add_option("--rows", scene.shape.rows, "N_y, mobile rows (even)")
-      ->check(CLI::PositiveNumber)
+      ->check(in_range(kernel::parameter::rows))
       ->capture_default_str();
   command->add_option("--alpha", scene.shape.alpha, "overlap of neighbours in units of d")
-      ->check(CLI::Range(0.0, 0.5))
+      ->check(in_range(kernel::parameter::alpha))
       ->capture_default_str();
   command->add_option("--restitution,-e", scene.restitution, "nominal restitution e (tsuji)")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(in_range(kernel::parameter::restitution))
       ->capture_default_str();
   command->add_option("--friction,--mu-p", options->shear.friction, "particle friction mu_p")
-      ->check(CLI::NonNegativeNumber)
+      ->check(in_range(kernel::parameter::friction))
       ->capture_default_str();
   command->add_option("--shear-rate", options->shear.shear_rate, "shear rate [1/s]")
-      ->check(CLI::NonNegativeNumber)
+      ->check(in_range(kernel::parameter::shear_rate))
       ->capture_default_str();
   command->add_option("--time-step,--dt", scene.time_step, "time step [s]")
-      ->check(CLI::PositiveNumber)
+      ->check(in_range(kernel::parameter::time_step))
       ->capture_default_str();
   command->add_option("--relaxation-steps", options->relaxation_steps)
       ->check(CLI::NonNegativeNumber)

@@ -4,6 +4,7 @@ add_library(orowan_kernel
   dislocation_core.cpp
   energy_balance.cpp
   neighbor_list.cpp
+  parameter_ranges.cpp
   scene.cpp
   simulation.cpp)
 target_include_directories(orowan_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

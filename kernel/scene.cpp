@@ -1,10 +1,11 @@
 #include "scene.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <stdexcept>
 
-#include <fmt/format.h>
-
+#include "kernel/parameter_ranges.hpp"
 #include "stability.hpp"
 
 namespace orowan::kernel {
@@ -14,27 +15,27 @@ void require(bool condition, const std::string& message) {
   if (!condition) throw std::invalid_argument(message);
 }
 
+// "alpha = 0.7: must be in (0, 0.5)": the parameter, its value and its range.
+void require_in(const ParameterRange& range, double value) {
+  require(range.contains(value), fmt::format("{} = {}: {}", range.key, value, range.expectation()));
+}
+
 }  // namespace
 
 void validate(const Scene& scene, bool allow_unstable_time_step) {
   const Material& m = scene.material;
-  require(m.density > 0.0, fmt::format("density = {}: must be > 0 [kg/m^3]", m.density));
-  require(m.diameter > 0.0, fmt::format("diameter = {}: must be > 0 [m]", m.diameter));
-  require(m.youngs_modulus > 0.0,
-          fmt::format("youngs_modulus = {}: must be > 0 [Pa]", m.youngs_modulus));
-  require(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5,
-          fmt::format("poisson_ratio = {}: must be in (-1, 0.5)", m.poisson_ratio));
+  require_in(parameter::density, m.density);
+  require_in(parameter::diameter, m.diameter);
+  require_in(parameter::youngs_modulus, m.youngs_modulus);
+  require_in(parameter::poisson_ratio, m.poisson_ratio);
   const BicrystalShape& s = scene.shape;
-  require(s.cells_x >= 4, fmt::format("N_x = {}: must be >= 4", s.cells_x));
-  require(s.rows >= 2, fmt::format("N_y = {}: must be >= 2", s.rows));
+  require_in(parameter::cells_x, s.cells_x);
+  require_in(parameter::rows, s.rows);
   require(s.rows % 2 == 0, fmt::format("N_y = {}: must be even (two equal half-crystals)", s.rows));
-  require(s.alpha > 0.0 && s.alpha < 0.5,
-          fmt::format("alpha = {}: must be in (0, 0.5) (overlap in units of d)", s.alpha));
-  require(scene.restitution > 0.0 && scene.restitution <= 1.0,
-          fmt::format("restitution e = {}: must be in (0, 1]", scene.restitution));
-  require(scene.skin_fraction > 0.0 && scene.skin_fraction <= 1.0,
-          fmt::format("skin = {} d: must be in (0, 1] d", scene.skin_fraction));
-  require(scene.time_step > 0.0, fmt::format("time_step = {}: must be > 0 [s]", scene.time_step));
+  require_in(parameter::alpha, s.alpha);
+  require_in(parameter::restitution, scene.restitution);
+  require_in(parameter::skin, scene.skin_fraction);
+  require_in(parameter::time_step, scene.time_step);
   if (!allow_unstable_time_step) {
     const double bound = max_stable_time_step(m, s.alpha);
     require(scene.time_step <= bound,
@@ -45,10 +46,8 @@ void validate(const Scene& scene, bool allow_unstable_time_step) {
 }
 
 void validate(const ShearSettings& settings) {
-  require(settings.shear_rate >= 0.0 && std::isfinite(settings.shear_rate),
-          fmt::format("shear_rate = {}: must be >= 0 [1/s]", settings.shear_rate));
-  require(settings.friction >= 0.0 && std::isfinite(settings.friction),
-          fmt::format("friction mu_p = {}: must be >= 0", settings.friction));
+  require_in(parameter::shear_rate, settings.shear_rate);
+  require_in(parameter::friction, settings.friction);
 }
 
 void validate_step_count(const std::string& name, long steps) {

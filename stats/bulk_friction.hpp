@@ -13,7 +13,9 @@
 namespace orowan::stats {
 
 // mu_b of one pair of stresses [Pa] (an instantaneous value, e.g. one record).
-inline double bulk_friction(double sigma_xy, double sigma_yy) { return -sigma_xy / sigma_yy; }
+inline double bulk_friction(double sigma_xy, double sigma_yy) {
+  return -sigma_xy / sigma_yy;
+}
 
 // The steady mu_b of two recorded series over their final `fraction`: the ratio of the means,
 // not the mean of the ratio, with the delta-method error of steady_ratio (which a sign change

@@ -18,6 +18,7 @@
 #include "engine/farm/farm.hpp"
 #include "engine/farm/stop_signals.hpp"
 #include "engine/mpi/communicator.hpp"
+#include "engine/store/build_provenance.hpp"
 #include "engine/store/lock_file.hpp"
 #include "engine/store/store.hpp"
 #include "engine/store/store_extension.hpp"
@@ -25,7 +26,7 @@
 namespace orowan::engine {
 namespace {
 
-enum class ErrorKind : int { none = 0, campaign, foreign, store, busy, other };
+enum class ErrorKind : int { none = 0, campaign, foreign, other_build, store, busy, other };
 
 // Runs `action` on rank 0 only; an exception there is rethrown, as the same type with the
 // same message, on every rank.
@@ -39,6 +40,8 @@ void on_root(const mpi::Communicator& communicator, const std::function<void()>&
       kind = static_cast<int>(ErrorKind::campaign), message = error.what();
     } catch (const ForeignStore& error) {
       kind = static_cast<int>(ErrorKind::foreign), message = error.what();
+    } catch (const OtherBuildStore& error) {
+      kind = static_cast<int>(ErrorKind::other_build), message = error.what();
     } catch (const StoreError& error) {
       kind = static_cast<int>(ErrorKind::store), message = error.what();
     } catch (const StoreBusy& error) {
@@ -55,6 +58,8 @@ void on_root(const mpi::Communicator& communicator, const std::function<void()>&
       throw CampaignError(message);
     case ErrorKind::foreign:
       throw ForeignStore(message);
+    case ErrorKind::other_build:
+      throw OtherBuildStore(message);
     case ErrorKind::store:
       throw StoreError(message);
     case ErrorKind::busy:
@@ -82,12 +87,22 @@ CampaignComparison compare_with_store(const Store& store, const Campaign& campai
                              allow_unstable_time_step);
 }
 
+// Refuses to continue a store written by another build unless asked to; says so if asked.
+void check_build(const Store& stored, bool allow_other_build) {
+  const std::string refusal = other_build_refusal(stored.path(), store_build_commit(stored.file()));
+  if (refusal.empty()) return;
+  if (!allow_other_build) throw OtherBuildStore(refusal);
+  spdlog::warn("continuing with another build (--allow-other-build): {}", refusal);
+}
+
 StorePlan decide(const std::string& store_path, const Campaign& campaign,
-                 bool allow_unstable_time_step) {
+                 const CampaignRunOptions& options) {
   if (!std::filesystem::exists(store_path)) return StorePlan::create;
   const Store stored = Store::open_serial(store_path);
   const CampaignComparison comparison =
-      compare_with_store(stored, campaign, allow_unstable_time_step);
+      compare_with_store(stored, campaign, options.allow_unstable_time_step);
+  if (comparison.relation != CampaignRelation::foreign)
+    check_build(stored, options.allow_other_build);
   switch (comparison.relation) {
     case CampaignRelation::same:
       spdlog::info("resuming the campaign '{}' in {}", campaign.name, store_path);
@@ -169,15 +184,22 @@ CampaignRunResult run_campaign(const CampaignRunOptions& options, MPI_Comm world
   on_root(communicator, [&] { lock.emplace(LockFile::acquire(store_path + ".lock")); });
 
   int how = 0;
+  std::string previous_commit;  // of the build that wrote the store, if it exists
   on_root(communicator, [&] {
-    how = static_cast<int>(decide(store_path, campaign, options.allow_unstable_time_step));
+    how = static_cast<int>(decide(store_path, campaign, options));
+    if (static_cast<StorePlan>(how) != StorePlan::create)
+      previous_commit = store_build_commit(Store::open_serial(store_path).file());
   });
   communicator.broadcast(how);
+  communicator.broadcast(previous_commit);
   if (static_cast<StorePlan>(how) != StorePlan::resume) {
     build_store(communicator, store_path, campaign, plan, static_cast<StorePlan>(how));
   }
 
   Store store = Store::open(communicator.get(), store_path);
+  // A continuation by another build (forced) is on record in the store itself.
+  if (static_cast<StorePlan>(how) != StorePlan::create && previous_commit != this_build_commit())
+    record_continuation(communicator.get(), store.file(), previous_commit);
   const FarmSettings settings{.checkpoint_directory = checkpoints,
                               .poll_interval = options.poll_interval};
   int interrupted = 0;

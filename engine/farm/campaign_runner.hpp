@@ -6,7 +6,8 @@
 //   2. take the store's lock (rank 0; lock_file.hpp);
 //   3. compare the campaign with the store's (campaign_compatibility.hpp): no store yet ->
 //      create it; the same campaign -> resume; new grid values -> extend (store_extension.hpp);
-//      anything else -> refuse;
+//      anything else -> refuse; a store written by another build is refused unless
+//      allow_other_build (build_provenance.hpp);
 //   4. farm the runs that are not done (farm.hpp) and close the store.
 // A new store is created under `<store>.new` and renamed into place only once it has been
 // flushed and closed, so the store path never holds a file that cannot be opened.
@@ -24,17 +25,24 @@ struct ForeignStore : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The store was written by another build of orowan (build_provenance.hpp), and continuing it
+// was not asked for. what() names both builds.
+struct OtherBuildStore : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 struct CampaignRunOptions {
   std::string campaign_path;
   std::string store_path;  // empty: the campaign's `store`
   bool allow_unstable_time_step = false;
+  bool allow_other_build = false;  // resume or extend a store written by another build
   std::chrono::milliseconds poll_interval{20};
 };
 
 enum class CampaignRunResult { complete, interrupted };
 
 // Collective over `world`. Throws the same exception on every rank: CampaignError (bad
-// campaign), ForeignStore, StoreError (unusable store), StoreBusy (lock held by a live run).
+// campaign), ForeignStore, OtherBuildStore, StoreError (unusable store), StoreBusy (lock held by a live run).
 CampaignRunResult run_campaign(const CampaignRunOptions& options, MPI_Comm world);
 
 }  // namespace orowan::engine

@@ -17,12 +17,14 @@ void write_campaign_attributes(const hdf5::Object& group, const Campaign& campai
 
   const TimeStep& time_step = campaign.time_step;
   hdf5::write_attribute(group, attribute::time_step_max, time_step.max);
-  hdf5::write_attribute(group, attribute::time_step_policy,
-                        std::string(time_step.policy == TimeStepPolicy::stable ? "stable" : "fixed"));
+  hdf5::write_attribute(
+      group, attribute::time_step_policy,
+      std::string(time_step.policy == TimeStepPolicy::stable ? "stable" : "fixed"));
   hdf5::write_attribute(group, attribute::time_step_safety, time_step.safety);
 
   const Protocol& protocol = campaign.protocol;
-  hdf5::write_attribute(group, attribute::relaxation_steps, std::int64_t{protocol.relaxation_steps});
+  hdf5::write_attribute(group, attribute::relaxation_steps,
+                        std::int64_t{protocol.relaxation_steps});
   hdf5::write_attribute(group, attribute::shear_steps, std::int64_t{protocol.shear_steps});
   hdf5::write_attribute(group, attribute::record_interval, std::int64_t{protocol.record_interval});
   hdf5::write_attribute(group, attribute::checkpoint_interval,

@@ -1,4 +1,5 @@
 #include "engine/store/campaign_attributes.hpp"
+#include "support/build_info.hpp"
 #include "engine/store/store.hpp"
 
 #include <fmt/format.h>

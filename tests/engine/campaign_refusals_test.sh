@@ -7,7 +7,9 @@
 #   - a second `orowan run` on a store in use: exit 4, naming the holder's pid;
 #   - new grid values: the store is extended and only the new runs run (and the relaxations
 #     whose relaxed-state files were deleted); its /results equal those of the extended
-#     campaign run from scratch.
+#     campaign run from scratch;
+#   - a store written by another build (its /provenance git_commit): exit 2 unless
+#     --allow-other-build, which resumes it and records the continuation.
 # Usage: campaign_refusals_test.sh OROWAN MPIEXEC "MPIEXEC_FLAGS"
 OROWAN=$1 MPIEXEC=$2 MPIEXEC_FLAGS=$3
 source "$(dirname "$0")/campaign_test_lib.sh"
@@ -54,4 +56,31 @@ store_check busy.h5 counts done=14 failed=0
 run_ranks 2 "$CAMPAIGNS/engine_small_extended.yaml" --store scratch.h5 >scratch.log 2>&1 ||
   { cat scratch.log; fail "extended campaign from scratch"; }
 compare_results scratch.h5 busy.h5
+
+# Another build: a store whose /provenance git_commit is not this build's is not resumed (its
+# runs would not continue bit for bit) unless --allow-other-build, which is then recorded.
+cp scratch.h5 other_build.h5
+"$PYTHON" -c "
+import h5py, numpy, sys
+with h5py.File(sys.argv[1], 'r+') as f:  # fixed-length, as orowan writes its strings
+    f['/provenance'].attrs['git_commit'] = numpy.bytes_('f00dfeed0000')
+" other_build.h5
+expect_exit 2 other_build.log run_ranks 2 "$CAMPAIGNS/engine_small_extended.yaml" --store other_build.h5
+grep -q "written by commit f00dfeed0000.*--allow-other-build" other_build.log ||
+  { cat other_build.log; fail "no other-build refusal"; }
+"$PYTHON" -c "
+import h5py, sys
+with h5py.File(sys.argv[1], 'r') as f:
+    assert 'continued_by' not in f['/provenance'].attrs, 'a refused store was marked continued'
+" other_build.h5 || fail "the refused store was changed"
+expect_exit 0 other_build_forced.log run_ranks 2 "$CAMPAIGNS/engine_small_extended.yaml" \
+  --store other_build.h5 --allow-other-build
+"$PYTHON" -c "
+import h5py, sys
+with h5py.File(sys.argv[1], 'r') as f:
+    line = f['/provenance'].attrs['continued_by']
+    line = line.decode() if isinstance(line, bytes) else line
+    assert line.startswith('f00dfeed0000 continued by '), line
+" other_build.h5 || fail "the forced continuation is not recorded"
+compare_results scratch.h5 other_build.h5
 echo "PASS"

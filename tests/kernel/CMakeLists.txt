@@ -13,7 +13,8 @@ set(OROWAN_KERNEL_TESTS
   fast_path_test
   checkpoint_restore_test
   spin_stability_test
-  dislocation_core_test)
+  dislocation_core_test
+  parameter_ranges_test)
 
 foreach(test_name IN LISTS OROWAN_KERNEL_TESTS)
   add_executable(${test_name} ${test_name}.cpp)
@@ -22,3 +23,12 @@ foreach(test_name IN LISTS OROWAN_KERNEL_TESTS)
     PROPERTIES LABELS kernel
     DISCOVERY_TIMEOUT 60)
 endforeach()
+target_compile_definitions(parameter_ranges_test PRIVATE
+  OROWAN_CAMPAIGNS_DOC="${PROJECT_SOURCE_DIR}/docs/campaigns.md")
+
+# The command line refuses what the kernel refuses (the ends of alpha's open interval), with
+# the table's words, before any simulation starts.
+add_test(NAME cli_simulate_refuses_alpha_at_open_end
+         COMMAND orowan simulate --alpha 0.5 --relaxation-steps 1 --shear-steps 1)
+set_tests_properties(cli_simulate_refuses_alpha_at_open_end PROPERTIES LABELS kernel
+                     PASS_REGULAR_EXPRESSION "must be in \\(0, 0.5\\)")
