@@ -13,11 +13,12 @@
 
 #include "app/commands.hpp"
 #include "engine/campaign/campaign.hpp"
-#include "hdf5/error.hpp"
 #include "engine/store/lock_file.hpp"
+#include "hdf5/error.hpp"
 #include "reduce/figure_script.hpp"
 #include "reduce/reduction.hpp"
 #include "reduce/reduction_report.hpp"
+#include "store/store_identity.hpp"
 
 namespace orowan::app {
 
@@ -55,6 +56,19 @@ int reduce(const ReduceArguments& arguments) {
   options.include_invalid = arguments.include_invalid;
   options.regime =
       arguments.regime == "proxy" ? reduce::RegimeSource::proxy : reduce::RegimeSource::measured;
+
+  // A file that is no store (a CSV table, a campaign YAML) is named as such before a lock file
+  // is made beside it or any store advice is given about it.
+  if (const store_layout::StoreFileIdentity identity =
+          store_layout::identify_store_file(arguments.store);
+      identity.kind != store_layout::StoreFileKind::store) {
+    spdlog::error("{}: {} ({})", arguments.store,
+                  identity.kind == store_layout::StoreFileKind::unreadable
+                      ? "cannot be read as an orowan store"
+                      : "not an orowan store",
+                  identity.reason);
+    return bad_input;
+  }
 
   // The campaign's own lock (engine/store/lock_file.hpp): no campaign writes the store while it
   // is reduced and written into, and a running one makes `reduce` refuse.

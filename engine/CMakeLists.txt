@@ -3,6 +3,7 @@ file(GLOB_RECURSE OROWAN_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
 add_library(orowan_engine ${OROWAN_ENGINE_SOURCES})
 target_include_directories(orowan_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(orowan_engine PUBLIC orowan_kernel orowan_stats orowan_hdf5 orowan_store_schema
+                      orowan_store_identity
                       MPI::MPI_C yaml-cpp spdlog::spdlog)
 # The git commit of the source tree at configure time ("unknown" outside a git checkout), for
 # /provenance and `orowan --version`; "-dirty" marks uncommitted changes.

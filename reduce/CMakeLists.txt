@@ -6,6 +6,7 @@ target_include_directories(orowan_reduce PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # Beside the engine, not above it: the reducer reads a store through the schema and the HDF5
 # wrappers, never through the engine's farm or campaign parser.
 target_link_libraries(orowan_reduce PUBLIC orowan_kernel orowan_stats orowan_hdf5 orowan_store_schema
+                      orowan_store_identity
                       orowan_support Eigen3::Eigen spdlog::spdlog PRIVATE orowan_options)
 
 # The Python for the figures: Debian's python3-matplotlib/h5py/numpy belong to /usr/bin/python3

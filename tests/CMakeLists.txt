@@ -1,9 +1,9 @@
 # GoogleTest suites, one folder per part of the architecture; each registers its tests with
 # CTest (gtest_discover_tests) and labels them (stats, kernel, lammps, campaign, engine, mpi,
-# reduce, slurm, hard).
+# reduce, slurm, hard, cli).
 include(GoogleTest)
 set(OROWAN_MPIEXEC_FLAGS --allow-run-as-root --oversubscribe)
-foreach(suite stats kernel lammps campaign engine reduce slurm hard accuracy)
+foreach(suite stats kernel lammps campaign engine reduce slurm hard accuracy cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()

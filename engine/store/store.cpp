@@ -1,16 +1,19 @@
-#include "engine/store/campaign_attributes.hpp"
 #include "engine/store/store.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
 
 #include "engine/campaign/cost_model.hpp"
 #include "engine/campaign/run_identity.hpp"
-#include "hdf5/error.hpp"
+#include "engine/checkpoint/checkpoint_file.hpp"
 #include "engine/mpi/communicator.hpp"
+#include "engine/store/campaign_attributes.hpp"
 #include "engine/store/mpi_io_layer.hpp"
 #include "engine/store/utc_time.hpp"
+#include "hdf5/error.hpp"
+#include "store/store_identity.hpp"
 
 namespace orowan::engine {
 namespace {
@@ -48,16 +51,40 @@ void require_store_format(const hdf5::File& file) {
   }
 }
 
+// Advice to delete a file is given only for what is recognisably a store of ours: a file of
+// another kind at a store path (a campaign YAML passed to `orowan status`, a CSV table) is named
+// as such and left alone.
+void require_store_file(const std::string& path) {
+  const store_layout::StoreFileIdentity identity = store_layout::identify_store_file(path);
+  switch (identity.kind) {
+    case store_layout::StoreFileKind::store:
+      return;
+    case store_layout::StoreFileKind::missing:
+      throw StoreError(fmt::format("{}: no such store", path));
+    case store_layout::StoreFileKind::not_a_store:
+      throw StoreError(fmt::format("{}: not an orowan store ({})", path, identity.reason));
+    case store_layout::StoreFileKind::unreadable:
+      break;
+  }
+  // An HDF5 signature that HDF5 cannot read: a store damaged after it was written (a new store
+  // is renamed into place only once flushed), if the checkpoints of a campaign lie beside it.
+  if (std::filesystem::is_directory(checkpoint_directory(path))) {
+    throw StoreError(fmt::format(
+        "{}: a damaged orowan store ({}). It cannot be read: delete it (and '{}/') and run "
+        "the campaign again",
+        path, identity.reason, checkpoint_directory(path)));
+  }
+  throw StoreError(fmt::format("{}: not readable as an orowan store ({})", path, identity.reason));
+}
+
 hdf5::File open_store_file(const std::string& path, hdf5::File::Mode mode,
                            const hdf5::PropertyList& access) {
+  require_store_file(path);
   const hdf5::ErrorStackSilencer quiet;
   try {
     return hdf5::File::open(path, mode, access);
   } catch (const hdf5::Error& error) {
-    throw StoreError(fmt::format(
-        "cannot open the store '{}' ({}). A store killed before its first flush cannot be "
-        "read: delete it (and '{}.checkpoints/') and run the campaign again",
-        path, error.what(), path));
+    throw StoreError(fmt::format("{}: cannot open the store ({})", path, error.what()));
   }
 }
 

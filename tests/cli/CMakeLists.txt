@@ -1,0 +1,11 @@
+# The command line as a user meets it (label `cli`): what `orowan` says about files that are no
+# store, colour in logs, diagnostics on stderr in compiler form, output paths checked before
+# any work, and the installed tree. Bash drivers in the style of tests/engine/*.sh, each in its
+# own temporary directory (tests/engine/campaign_test_lib.sh).
+string(REPLACE ";" " " OROWAN_CLI_MPIEXEC_FLAG_TEXT "${OROWAN_MPIEXEC_FLAGS}")
+foreach(test not_a_store)
+  add_test(NAME cli_${test}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${test}_test.sh $<TARGET_FILE:orowan>
+                   ${MPIEXEC_EXECUTABLE} "${OROWAN_CLI_MPIEXEC_FLAG_TEXT}")
+  set_tests_properties(cli_${test} PROPERTIES LABELS "cli" TIMEOUT 300)
+endforeach()
