@@ -1,22 +1,36 @@
 // orowan: a campaign engine for DEM simulations of a sheared 2D granular crystal holding one
 // edge dislocation. See README.md; `orowan --help` lists the subcommands.
 
-#include <cstdlib>
-#include <exception>
-
 #include <spdlog/cfg/env.h>
 #include <spdlog/spdlog.h>
 
+#include <cstdlib>
+#include <exception>
+
 #include "app/commands.hpp"
+#include "app/logging.hpp"
 
 int main(int argc, char** argv) {
+  orowan::app::set_up_logging(orowan::app::ColorChoice::automatic);
   spdlog::cfg::load_env_levels();  // SPDLOG_LEVEL=debug etc.
   CLI::App app{
       "orowan: steady shear of a 2D granular crystal with one edge dislocation.\n"
       "A serial Hertz-Mindlin DEM kernel equivalent to LAMMPS pair_style granular, farmed\n"
       "over MPI into one parallel HDF5 store, and the reduction to the study's figures."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string(OROWAN_VERSION) + " (git " + OROWAN_GIT_COMMIT + ")");
+  app.set_version_flag("--version",
+                       std::string(OROWAN_VERSION) + " (git " + OROWAN_GIT_COMMIT + ")");
+  std::string color = "auto";
+  app.add_option("--color", color,
+                 "colour the log on stderr: auto (only on a terminal, not under mpirun or "
+                 "Slurm, not with NO_COLOR set), always or never")
+      ->check(CLI::IsMember({"auto", "always", "never"}))
+      ->capture_default_str();
+  // Global options may follow the subcommand: `orowan run x.yaml --color never`.
+  app.fallthrough();
+  // Before any subcommand's callback, so that everything it logs is set up.
+  app.parse_complete_callback(
+      [&color] { orowan::app::set_up_logging(orowan::app::color_choice(color)); });
   int exit_code = orowan::app::done;
   orowan::app::add_simulate_command(app, exit_code);
   orowan::app::add_plan_command(app, exit_code);
