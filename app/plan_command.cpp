@@ -18,6 +18,8 @@
 #include <thread>
 
 #include "app/commands.hpp"
+#include "app/logging.hpp"
+#include "app/output_location.hpp"
 #include "engine/campaign/campaign.hpp"
 #include "engine/campaign/cost_model.hpp"
 #include "engine/campaign/expected_cost.hpp"
@@ -289,6 +291,12 @@ int plan(const PlanOptions& options) {
   if (options.campaign_path.empty()) return done;
 
   const engine::Campaign campaign = engine::load_campaign(options.campaign_path);
+  // The campaign's `run` would refuse a store it cannot write, so the plan does too.
+  if (const auto reason = unwritable_store_reason(campaign.store)) {
+    log_input_error(campaign.source_path, fmt::format("store: {}: cannot write the store there: {}",
+                                                      campaign.store, *reason));
+    return bad_input;
+  }
   engine::RunPlan plan = engine::plan_runs(campaign);
   for (engine::PlannedRun& run : plan.runs) {
     run.estimated_cost = engine::estimated_core_seconds(run, speed);
@@ -336,7 +344,7 @@ void add_plan_command(CLI::App& app, int& exit_code) {
     try {
       exit_code = plan(*options);
     } catch (const engine::CampaignError& error) {
-      spdlog::error("{}", error.what());
+      log_input_error(error.location(), error.problem());
       exit_code = bad_input;
     }
   });

@@ -10,9 +10,12 @@
 #include <mpi.h>
 #include <spdlog/spdlog.h>
 
+#include <cstdlib>
 #include <memory>
 
 #include "app/commands.hpp"
+#include "app/logging.hpp"
+#include "app/output_location.hpp"
 #include "engine/campaign/campaign.hpp"
 #include "engine/farm/campaign_runner.hpp"
 #include "engine/farm/stop_signals.hpp"
@@ -23,7 +26,45 @@
 namespace orowan::app {
 namespace {
 
+// This process's rank as the launcher announces it, for use before MPI_Init (0 without one).
+int launcher_rank() {
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK"})
+    if (const char* value = std::getenv(name)) return std::atoi(value);
+  return 0;
+}
+
+// Bad input found before MPI starts, so that every rank exits 2 at once, without an MPI job to
+// abort: a campaign that does not validate, a store that cannot be written. Every rank reads
+// the campaign file (the command line already requires it to exist); rank 0 says what is wrong.
+int check_before_mpi(const engine::CampaignRunOptions& options) {
+  const bool speaks = launcher_rank() == 0;
+  std::string store_path = options.store_path;
+  try {
+    const engine::Campaign campaign =
+        engine::load_campaign(options.campaign_path, options.allow_unstable_time_step);
+    if (store_path.empty()) store_path = campaign.store;
+  } catch (const engine::CampaignError& error) {
+    if (speaks) log_input_error(error.location(), error.problem());
+    return bad_input;
+  }
+  if (const auto reason = unwritable_store_reason(store_path)) {
+    if (speaks) {
+      if (options.store_path.empty()) {
+        log_input_error(
+            options.campaign_path,
+            fmt::format("store: {}: cannot write the store there: {}", store_path, *reason));
+      } else {
+        log_input_error("--store",
+                        fmt::format("{}: cannot write the store there: {}", store_path, *reason));
+      }
+    }
+    return bad_input;
+  }
+  return done;
+}
+
 int run(const engine::CampaignRunOptions& options) {
+  if (const int refused = check_before_mpi(options); refused != done) return refused;
   // Installed for the whole command: a stop signal arriving while MPI starts or finalises, or
   // after the last run, is noted instead of killing the process.
   const engine::StopSignals stop_signals;
@@ -43,7 +84,7 @@ int run(const engine::CampaignRunOptions& options) {
     const engine::CampaignRunResult result = engine::run_campaign(options, MPI_COMM_WORLD);
     return result == engine::CampaignRunResult::complete ? done : interrupted;
   } catch (const engine::CampaignError& error) {
-    report(error);
+    if (rank == 0) log_input_error(error.location(), error.problem());
     return bad_input;
   } catch (const engine::ForeignStore& error) {
     report(error);

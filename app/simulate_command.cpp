@@ -12,9 +12,10 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/output_location.hpp"
+#include "engine/store/recorded_series.hpp"
 #include "hdf5/dataset.hpp"
 #include "hdf5/file.hpp"
-#include "engine/store/recorded_series.hpp"
 #include "kernel/observables.hpp"
 #include "kernel/simulation.hpp"
 #include "stats/bulk_friction.hpp"
@@ -99,6 +100,12 @@ int simulate(const SimulateOptions& options) {
   kernel::validate(options.shear);
   kernel::validate_step_count("relaxation_steps", options.relaxation_steps);
   kernel::validate_step_count("shear_steps", options.shear_steps);
+  // Before the simulation, not after it: a bad -o would otherwise cost the whole run.
+  if (const auto reason = unwritable_file_reason(options.output)) {
+    spdlog::error("-o/--output {}: cannot write the time series there: {}", options.output,
+                  *reason);
+    return bad_input;
+  }
   const auto clock_start = std::chrono::steady_clock::now();
 
   kernel::Simulation simulation(options.scene);

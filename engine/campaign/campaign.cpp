@@ -362,7 +362,7 @@ Campaign parse_campaign(const std::string& yaml_text, const std::string& source_
 
 Campaign load_campaign(const std::string& path, bool allow_unstable_time_step) {
   std::ifstream file(path);
-  if (!file) throw CampaignError(fmt::format("{}: cannot read the campaign file", path));
+  if (!file) throw CampaignError(path, "cannot read the campaign file");
   std::ostringstream text;
   text << file.rdbuf();
   return parse_campaign(text.str(), path, allow_unstable_time_step);

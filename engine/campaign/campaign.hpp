@@ -15,9 +15,18 @@ namespace orowan::engine {
 // Invalid campaign input. what() names the file, the line and column (from yaml-cpp), the key
 // and what is expected, e.g.
 //   "campaigns/x.yaml:12:24: grid.alpha[2]: 0.7: must be in (0, 0.5) (overlap in units of d)"
-// (format and checks: docs/campaigns.md).
-struct CampaignError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+// (format and checks: docs/campaigns.md). The two parts are kept apart too, so that the
+// command line can print "<location>: error: <problem>" as compilers do.
+class CampaignError : public std::runtime_error {
+ public:
+  // `location`: "<file>:<line>:<column>", or the file alone; `problem`: the rest.
+  CampaignError(const std::string& location, const std::string& problem)
+      : std::runtime_error(location + ": " + problem), location_(location), problem_(problem) {}
+  const std::string& location() const { return location_; }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  std::string location_, problem_;
 };
 
 // Stopping a shear run before shear_steps once its answer is known (protocol.adaptive_stop;

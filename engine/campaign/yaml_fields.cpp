@@ -59,8 +59,8 @@ std::string YamlFields::location(const YAML::Mark& mark) const {
 
 void YamlFields::fail(const YAML::Mark& mark, std::string_view key, std::string_view value,
                       std::string_view expected) const {
-  throw CampaignError(fmt::format("{}: {}: {}: {}", location(mark),
-                                  key.empty() ? "(document)" : key, value, expected));
+  throw CampaignError(location(mark),
+                      fmt::format("{}: {}: {}", key.empty() ? "(document)" : key, value, expected));
 }
 
 void YamlFields::fail(const YAML::Node& node, std::string_view key,

@@ -31,12 +31,13 @@ enum class ErrorKind : int { none = 0, campaign, foreign, store, busy, other };
 // same message, on every rank.
 void on_root(const mpi::Communicator& communicator, const std::function<void()>& action) {
   int kind = static_cast<int>(ErrorKind::none);
-  std::string message;
+  std::string message, location;  // location: of a CampaignError only
   if (communicator.is_root()) {
     try {
       action();
     } catch (const CampaignError& error) {
-      kind = static_cast<int>(ErrorKind::campaign), message = error.what();
+      kind = static_cast<int>(ErrorKind::campaign), location = error.location(),
+      message = error.problem();
     } catch (const ForeignStore& error) {
       kind = static_cast<int>(ErrorKind::foreign), message = error.what();
     } catch (const StoreError& error) {
@@ -50,9 +51,10 @@ void on_root(const mpi::Communicator& communicator, const std::function<void()>&
   communicator.broadcast(kind);
   if (kind == static_cast<int>(ErrorKind::none)) return;
   communicator.broadcast(message);
+  communicator.broadcast(location);
   switch (static_cast<ErrorKind>(kind)) {
     case ErrorKind::campaign:
-      throw CampaignError(message);
+      throw CampaignError(location, message);
     case ErrorKind::foreign:
       throw ForeignStore(message);
     case ErrorKind::store:
@@ -66,7 +68,7 @@ void on_root(const mpi::Communicator& communicator, const std::function<void()>&
 
 std::string read_text(const std::string& path) {
   std::ifstream file(path);
-  if (!file) throw CampaignError(fmt::format("{}: cannot read the campaign file", path));
+  if (!file) throw CampaignError(path, "cannot read the campaign file");
   std::ostringstream text;
   text << file.rdbuf();
   return text.str();
