@@ -69,6 +69,12 @@ add_subdirectory(reduce)
 add_subdirectory(app)
 add_subdirectory(reference)   # the same scene written for LAMMPS (tests, bench)
 
+# Installed beside the binary (app/CMakeLists.txt): the shipped campaigns as examples to copy,
+# and the documentation the README and `--help` texts point to.
+install(DIRECTORY campaigns/ DESTINATION share/orowan/campaigns FILES_MATCHING PATTERN "*.yaml")
+install(FILES README.md DESTINATION share/doc/orowan)
+install(DIRECTORY docs/ DESTINATION share/doc/orowan/docs)
+
 if(OROWAN_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -3,3 +3,6 @@ file(GLOB OROWAN_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 add_executable(orowan ${OROWAN_APP_SOURCES})
 target_link_libraries(orowan PRIVATE orowan_engine orowan_reduce CLI11::CLI11)
 set_target_properties(orowan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# `cmake --install BUILD --prefix P`: P/bin/orowan; the figure script in P/share/orowan/
+# (reduce/CMakeLists.txt), where `orowan reduce` looks for it from bin/../share/orowan.
+install(TARGETS orowan RUNTIME DESTINATION bin)

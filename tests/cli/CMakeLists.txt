@@ -9,3 +9,8 @@ foreach(test not_a_store log_color diagnostics output_paths)
                    ${MPIEXEC_EXECUTABLE} "${OROWAN_CLI_MPIEXEC_FLAG_TEXT}")
   set_tests_properties(cli_${test} PROPERTIES LABELS "cli" TIMEOUT 300)
 endforeach()
+# Installs this build into a temporary prefix (needs the binary built: run after the build).
+add_test(NAME cli_install
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_COMMAND}
+                 ${PROJECT_BINARY_DIR})
+set_tests_properties(cli_install PROPERTIES LABELS "cli" TIMEOUT 300)
