@@ -99,6 +99,18 @@ progress_digest() {
   } | md5sum | cut -d' ' -f1
 }
 
+# Whether the last segment stopped cleanly (README, "Exit codes under mpirun"): no campaign
+# holds the store and no run is left `running` in it (a clean stop checkpoints every running
+# run and marks it pending; a crash or a SIGKILL leaves it running, which `orowan status`
+# shows as "interrupted"). Needed because mpirun exits 1 after SIGTERM even when every rank
+# checkpointed and exited 3.
+stopped_cleanly() {
+  [[ -n $store && -f $store && ! -e $store.lock ]] || return 1
+  local runs
+  runs=$("$orowan" status --summary "$store" 2>/dev/null | grep '^runs') || return 1
+  [[ $runs =~ (^|[^0-9])0\ interrupted ]]
+}
+
 stop_signal=""
 launcher_pid=""
 # SIGUSR1 is what `orowan run` takes as "checkpoint and exit". mpirun forwards SIGUSR1 to the
@@ -152,7 +164,18 @@ case $status in
     log "the store's lock is held (a previous segment's, after a hard kill?): trying again later"
     ;;
 esac
+if [[ $status == 1 ]] && stopped_cleanly; then
+  # mpirun itself got SIGTERM (exit 1 whatever the ranks did), yet every run is checkpointed.
+  log "exit 1 from the launcher, but the store shows a clean stop (lock released, no run left" \
+    "running): interrupted, not failed"
+  status=3
+fi
 if [[ $stop_signal == TERM || $stop_signal == INT ]]; then
+  if [[ $status != 3 ]]; then
+    log "stopped by SIG$stop_signal, but not cleanly (exit $status, runs left running):" \
+      "the next submission resumes them from their last checkpoints"
+    exit 1
+  fi
   log "stopped by SIG$stop_signal (scancel, preemption or the hard time limit): not requeueing;" \
     "the campaign resumes where it stopped when it is submitted again"
   exit 3

@@ -3,8 +3,12 @@
 # cleanly with exit code 3 (commands.hpp), keeping everything stored; running it again resumes
 # and ends with /results bit-identical to the uninterrupted campaign.
 #   3 ranks: SIGUSR1 to mpirun (which forwards it to every rank; what Slurm sends), then
-#            SIGTERM to every rank (SIGTERM to mpirun itself reaches the ranks too, but Open
-#            MPI's mpirun then exits 1 whatever the ranks return);
+#            SIGTERM to every rank, then SIGTERM to mpirun itself: Open MPI 4.1's mpirun sends
+#            the ranks SIGCONT, SIGTERM odls_base_sigkill_timeout seconds later (default 1, 2
+#            here) and SIGKILL as long again after that, and exits 1 whatever the ranks return.
+#            The caller tells that clean stop from a failure as README "Exit codes under
+#            mpirun" says: rank 0's "campaign '...' interrupted" line in the log, the lock
+#            released and no run left running in the store;
 #   serial (no mpirun): SIGTERM, then SIGINT to the process.
 # Usage: campaign_signal_resume_test.sh OROWAN MPIEXEC "MPIEXEC_FLAGS"
 OROWAN=$1 MPIEXEC=$2 MPIEXEC_FLAGS=$3
@@ -14,8 +18,8 @@ campaign="$CAMPAIGNS/engine_long.yaml"
 run_ranks 2 "$campaign" --store reference.h5 >reference.log 2>&1 || { cat reference.log; fail "reference"; }
 
 done_before=0
-interrupt() {  # ranks, signal, target (job | ranks), runs done before the signal
-  local ranks=$1 signal=$2 target=$3 at_least=$4 code=0
+interrupt() {  # ranks, signal, target (job | ranks), runs done before the signal[, exit code]
+  local ranks=$1 signal=$2 target=$3 at_least=$4 expected=${5:-3} code=0
   touch started.marker
   start_ranks "$ranks" "$campaign" --store signalled.h5 >signal.log 2>&1
   wait_for 120 some_done_and_checkpointed signalled.h5 "$at_least" started.marker
@@ -27,8 +31,10 @@ interrupt() {  # ranks, signal, target (job | ranks), runs done before the signa
     kill -"$signal" $(pgrep -P "$JOB_PID")
   fi
   wait_job "$JOB_PID" || code=$?
-  [[ $code == 3 ]] || { cat signal.log; fail "SIG$signal to $target of $ranks rank(s): exit $code, expected 3"; }
-  grep -q "interrupted" signal.log || fail "no interruption message"
+  [[ $code == "$expected" ]] ||
+    { cat signal.log; fail "SIG$signal to $target of $ranks rank(s): exit $code, expected $expected"; }
+  grep -q "campaign 'engine_long' interrupted: every running run is checkpointed" signal.log ||
+    { cat signal.log; fail "no interruption message"; }
   [[ ! -f signalled.h5.lock ]] || fail "a cleanly stopped campaign must release its lock"
   local done_after
   done_after=$(count_runs signalled.h5 done)
@@ -36,12 +42,15 @@ interrupt() {  # ranks, signal, target (job | ranks), runs done before the signa
   [[ $(count_runs signalled.h5 running) == 0 ]] || fail "runs left 'running' after a clean stop"
   compgen -G "signalled.h5.checkpoints/*.h5" >/dev/null || [[ $done_after == 5 ]] ||
     fail "no checkpoint of the interrupted runs"
-  echo "SIG$signal to $target of $ranks rank(s): exit 3, $done_after runs done, checkpoints kept"
+  echo "SIG$signal to $target of $ranks rank(s): exit $code, $done_after runs done, checkpoints kept"
 }
 
 # Each job is interrupted once it has written a new checkpoint of a run in flight.
 interrupt 3 USR1 job 1
 interrupt 3 TERM ranks 1
+export OMPI_MCA_odls_base_sigkill_timeout=2
+interrupt 3 TERM job 1 1
+unset OMPI_MCA_odls_base_sigkill_timeout
 interrupt 1 TERM job 1
 interrupt 1 INT job 1
 run_ranks 2 "$campaign" --store signalled.h5 >resume.log 2>&1 || { cat resume.log; fail "resume"; }
