@@ -64,10 +64,10 @@ int check_before_mpi(const engine::CampaignRunOptions& options) {
 }
 
 int run(const engine::CampaignRunOptions& options) {
-  if (const int refused = check_before_mpi(options); refused != done) return refused;
   // Installed for the whole command: a stop signal arriving while MPI starts or finalises, or
   // after the last run, is noted instead of killing the process.
   const engine::StopSignals stop_signals;
+  if (const int refused = check_before_mpi(options); refused != done) return refused;
   const orowan::mpi::Environment mpi_environment;
   int rank = 0, ranks = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
