@@ -41,7 +41,8 @@ endif()
 # ---------------------------------------------------------------------------------------------
 find_package(MPI REQUIRED COMPONENTS C)
 set(HDF5_PREFER_PARALLEL TRUE)
-find_package(HDF5 REQUIRED COMPONENTS C)
+# HL: the dimension scales (H5DS) that name the store's dimensions for netCDF and xarray readers.
+find_package(HDF5 REQUIRED COMPONENTS C HL)
 if(NOT HDF5_IS_PARALLEL)
   message(FATAL_ERROR
     "orowan needs the MPI-enabled (parallel) HDF5, but CMake found a serial one "

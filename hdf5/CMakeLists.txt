@@ -7,4 +7,5 @@ target_compile_definitions(orowan_hdf5 PUBLIC ${HDF5_C_DEFINITIONS})
 # The MPI C API only: without this, <mpi.h> included from C++ pulls in Open MPI's deprecated C++
 # bindings, which need libmpi_cxx at link time.
 target_compile_definitions(orowan_hdf5 PUBLIC OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
-target_link_libraries(orowan_hdf5 PUBLIC MPI::MPI_C ${HDF5_C_LIBRARIES} PRIVATE orowan_options)
+target_link_libraries(orowan_hdf5 PUBLIC MPI::MPI_C ${HDF5_C_LIBRARIES} ${HDF5_C_HL_LIBRARIES} ${HDF5_HL_LIBRARIES}
+                      PRIVATE orowan_options)

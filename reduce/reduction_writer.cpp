@@ -10,11 +10,11 @@
 
 #include "hdf5/dataset.hpp"
 #include "hdf5/file.hpp"
-#include "hdf5/property_list.hpp"
-#include "store/store_layout.hpp"
 #include "hdf5/link.hpp"
+#include "hdf5/property_list.hpp"
 #include "reduce/reduced_columns.hpp"
 #include "reduce/reduction.hpp"
+#include "store/store_layout.hpp"
 
 namespace orowan::reduce {
 
@@ -55,6 +55,11 @@ void write_column(const hdf5::Group& group, const ReducedColumn& column,
   const hdf5::Dataset dataset = hdf5::Dataset::open(group, name);
   hdf5::write_attribute(dataset, "unit", std::string(column.unit));
   hdf5::write_attribute(dataset, "meaning", std::string(column.meaning));
+  // The store's labels (store/store_schema.hpp): "1" for dimensionless, as on every dataset.
+  const std::string units = *column.unit == '\0' ? "1" : column.unit;
+  hdf5::write_attribute(dataset, "units", units);
+  hdf5::write_attribute(dataset, "long_name", std::string(column.meaning));
+  hdf5::write_attribute(dataset, "description", std::string(column.meaning));
 }
 
 void write_fit_attributes(const hdf5::Group& group, const Reduction& reduction) {

@@ -3,7 +3,7 @@
 # reduce, slurm, hard).
 include(GoogleTest)
 set(OROWAN_MPIEXEC_FLAGS --allow-run-as-root --oversubscribe)
-foreach(suite stats kernel lammps campaign engine reduce slurm hard accuracy)
+foreach(suite stats kernel lammps campaign store engine reduce python slurm hard accuracy)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()

@@ -1,9 +1,11 @@
 #include "engine/store/run_table.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "engine/campaign/cost_model.hpp"
 #include "engine/campaign/dislocation_speeds.hpp"
+#include "engine/store/schema_dataset.hpp"
 #include "kernel/bicrystal.hpp"
 
 namespace orowan::engine {
@@ -26,6 +28,19 @@ void write_text(const Dataset& column, std::size_t row, const std::string& text)
   column.write_strings(row, {text});
 }
 
+// Every column of `first` and `second` in `group`, each with `rows` rows, and the dimension
+// scale `run` (the row index) attached to them.
+template <std::size_t N, std::size_t M>
+void create_table(const hdf5::Group& group, const std::array<store_schema::Dataset, N>& first,
+                  const std::array<store_schema::Dataset, M>& second, std::size_t rows) {
+  const Dataset scale = create_dimension_scale(group, store_schema::run_scale, rows);
+  const auto create = [&](const store_schema::Dataset& entry) {
+    hdf5::attach_dimension_scale(create_schema_dataset(group, entry, {rows}), scale, 0);
+  };
+  for (const store_schema::Dataset& entry : first) create(entry);
+  for (const store_schema::Dataset& entry : second) create(entry);
+}
+
 }  // namespace
 
 RunTable RunTable::create(const hdf5::Object& file, std::size_t run_count) {
@@ -38,34 +53,11 @@ RunTable RunTable::open(const hdf5::Object& file) {
 
 RunTable::RunTable(const hdf5::Object& file, bool create, std::size_t rows) {
   if (create) {
-    runs_ = hdf5::Group::create(file, layout::runs);
-    provenance_ = hdf5::Group::create(file, layout::provenance_runs);
-    hdf5::create_string_column(runs_, "id", rows, layout::id_width);
-    hdf5::create_column<std::int8_t>(runs_, "kind", rows, 0);
-    for (const char* name : integer_parameters)
-      hdf5::create_column<std::int64_t>(runs_, name, rows, 0);
-    for (const char* name : real_parameters) hdf5::create_column<double>(runs_, name, rows, NAN);
-    status_ = hdf5::create_column<std::int8_t>(runs_, "status", rows, 0);
-    steps_done_ = hdf5::create_column<std::int64_t>(runs_, "steps_done", rows, 0);
-    failure_step_ = hdf5::create_column<std::int64_t>(runs_, "failure_step", rows, -1);
-    failure_reason_ =
-        hdf5::create_string_column(runs_, "failure_reason", rows, layout::failure_reason_width);
-    stop_reason_ =
-        hdf5::create_string_column(runs_, "stop_reason", rows, layout::stop_reason_width);
-    series_length_ = hdf5::create_column<std::int64_t>(runs_, "series_length", rows, 0);
-    has_stop_columns_ = true;
-    stop_strain_ = hdf5::create_column<double>(runs_, "stop_strain", rows, NAN);
-    stop_mu_b_ = hdf5::create_column<double>(runs_, "stop_mu_b", rows, NAN);
-    stop_relative_error_ = hdf5::create_column<double>(runs_, "stop_relative_error", rows, NAN);
-    host_ = hdf5::create_string_column(provenance_, "host", rows, layout::host_width);
-    rank_ = hdf5::create_column<std::int64_t>(provenance_, "rank", rows, -1);
-    wall_seconds_ = hdf5::create_column<double>(provenance_, "wall_seconds", rows, 0.0);
-    speed_ = hdf5::create_column<double>(provenance_, "particle_steps_per_second", rows, 0.0);
-    finished_utc_ =
-        hdf5::create_string_column(provenance_, "finished_utc", rows, layout::utc_width);
-    restarts_ = hdf5::create_column<std::int64_t>(provenance_, "restarts", rows, 0);
-    hdf5::create_column<double>(provenance_, "estimated_core_seconds", rows, 0.0);
-    return;
+    const hdf5::Group runs = hdf5::Group::create(file, layout::runs);
+    const hdf5::Group provenance = hdf5::Group::create(file, layout::provenance_runs);
+    create_table(runs, store_schema::run_parameters, store_schema::run_state, rows);
+    create_table(provenance, store_schema::provenance_runs, std::array<store_schema::Dataset, 0>{},
+                 rows);
   }
   runs_ = hdf5::Group::open(file, layout::runs);
   provenance_ = hdf5::Group::open(file, layout::provenance_runs);
@@ -97,6 +89,7 @@ void RunTable::write_parameters(const RunPlan& plan) const {
                                                   std::vector<std::int64_t>(rows));
   std::vector<std::vector<double>> reals(std::size(real_parameters), std::vector<double>(rows));
   std::vector<double> estimated(rows);
+  std::vector<std::int64_t> shear_rows(rows, -1);
   for (std::size_t r = 0; r < rows; ++r) {
     const PlannedRun& run = plan.runs[r];
     const kernel::Scene& scene = run.scene;
@@ -127,6 +120,7 @@ void RunTable::write_parameters(const RunPlan& plan) const {
     for (std::size_t k = 0; k < integers.size(); ++k) integers[k][r] = integer_values[k];
     for (std::size_t k = 0; k < reals.size(); ++k) reals[k][r] = real_values[k];
     estimated[r] = run.estimated_cost;
+    if (shear) shear_rows[r] = static_cast<std::int64_t>(r - plan.relaxation_count);
   }
   Dataset::open(runs_, "id").write_strings(0, ids);
   Dataset::open(runs_, "kind").write<std::int8_t>(kinds);
@@ -136,7 +130,11 @@ void RunTable::write_parameters(const RunPlan& plan) const {
   for (std::size_t k = 0; k < reals.size(); ++k) {
     Dataset::open(runs_, real_parameters[k]).write<double>(reals[k]);
   }
+  Dataset::open(runs_, "shear_row").write<std::int64_t>(shear_rows);
   Dataset::open(provenance_, "estimated_core_seconds").write<double>(estimated);
+  for (const hdf5::Group* group : {&runs_, &provenance_}) {
+    write_scale_values(Dataset::open(*group, std::string(store_schema::run_dimension)), 0);
+  }
   // The state columns start as RunRecord{} (pending) through their fill values.
 }
 

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/store/schema_dataset.hpp"
+
 namespace orowan::engine {
 namespace {
 
@@ -18,8 +20,15 @@ std::string column_path(std::size_t k) {
 SeriesTable SeriesTable::create(const hdf5::Object& file, std::size_t shear_runs,
                                 std::size_t records) {
   SeriesTable table;
+  const hdf5::Group group = hdf5::Group::create(file, store_layout::series);
+  const hdf5::Dataset runs = create_dimension_scale(group, store_schema::run_scale, shear_runs);
+  const hdf5::Dataset record_scale =
+      create_dimension_scale(group, store_schema::record_scale, records);
   for (std::size_t k = 0; k < observable_count; ++k) {
-    table.columns_[k] = hdf5::create_matrix<double>(file, column_path(k), shear_runs, records, NAN);
+    table.columns_[k] =
+        create_schema_dataset(group, store_schema::series[k], {shear_runs, records});
+    hdf5::attach_dimension_scale(table.columns_[k], runs, 0);
+    hdf5::attach_dimension_scale(table.columns_[k], record_scale, 1);
   }
   return table;
 }
@@ -30,6 +39,13 @@ SeriesTable SeriesTable::open(const hdf5::Object& file) {
     table.columns_[k] = hdf5::Dataset::open(file, column_path(k));
   }
   return table;
+}
+
+void SeriesTable::write_scales(const hdf5::Object& file, std::size_t relaxations) {
+  const hdf5::Group group = hdf5::Group::open(file, store_layout::series);
+  write_scale_values(hdf5::Dataset::open(group, std::string(store_schema::run_dimension)),
+                     static_cast<std::int64_t>(relaxations));
+  write_scale_values(hdf5::Dataset::open(group, std::string(store_schema::record_dimension)), 0);
 }
 
 std::size_t SeriesTable::record_capacity() const {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/store/schema_dataset.hpp"
+
 namespace orowan::engine {
 namespace {
 
@@ -21,13 +23,20 @@ auto fields_of(State& state) {
 StateTable StateTable::create(const hdf5::Object& file, const std::string& group, std::size_t rows,
                               std::size_t max_particles) {
   StateTable table;
+  const hdf5::Group location = hdf5::Group::create(file, group);
+  const hdf5::Dataset runs = create_dimension_scale(location, store_schema::run_scale, rows);
+  const hdf5::Dataset particles =
+      create_dimension_scale(location, store_schema::particle_scale, max_particles);
+  const auto create = [&](const store_schema::Dataset& entry) {
+    hdf5::Dataset dataset = create_schema_dataset(location, entry, {rows, max_particles});
+    hdf5::attach_dimension_scale(dataset, runs, 0);
+    hdf5::attach_dimension_scale(dataset, particles, 1);
+    return dataset;
+  };
   for (std::size_t k = 0; k < table.fields_.size(); ++k) {
-    table.fields_[k] = hdf5::create_matrix<double>(
-        file, fmt::format("{}/{}", group, store_layout::particle_fields[k]), rows, max_particles,
-        NAN);
+    table.fields_[k] = create(store_schema::particle_fields[k]);
   }
-  table.contacts_ = hdf5::create_matrix<std::int64_t>(
-      file, fmt::format("{}/{}", group, store_layout::contacts_field), rows, max_particles, -1);
+  table.contacts_ = create(store_schema::particle_fields.back());
   return table;
 }
 
@@ -40,6 +49,15 @@ StateTable StateTable::open(const hdf5::Object& file, const std::string& group) 
   table.contacts_ =
       hdf5::Dataset::open(file, fmt::format("{}/{}", group, store_layout::contacts_field));
   return table;
+}
+
+void StateTable::write_scales(const hdf5::Object& file, const std::string& group,
+                              std::size_t first_run_row) {
+  const hdf5::Group location = hdf5::Group::open(file, group);
+  write_scale_values(hdf5::Dataset::open(location, std::string(store_schema::run_dimension)),
+                     static_cast<std::int64_t>(first_run_row));
+  write_scale_values(hdf5::Dataset::open(location, std::string(store_schema::particle_dimension)),
+                     0);
 }
 
 std::size_t StateTable::particle_capacity() const {

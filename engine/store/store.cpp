@@ -1,4 +1,3 @@
-#include "engine/store/campaign_attributes.hpp"
 #include "engine/store/store.hpp"
 
 #include <fmt/format.h>
@@ -7,10 +6,12 @@
 
 #include "engine/campaign/cost_model.hpp"
 #include "engine/campaign/run_identity.hpp"
-#include "hdf5/error.hpp"
 #include "engine/mpi/communicator.hpp"
+#include "engine/store/campaign_attributes.hpp"
 #include "engine/store/mpi_io_layer.hpp"
+#include "engine/store/schema_dataset.hpp"
 #include "engine/store/utc_time.hpp"
+#include "hdf5/error.hpp"
 
 namespace orowan::engine {
 namespace {
@@ -93,6 +94,7 @@ Store Store::create(MPI_Comm communicator, const std::string& path, const Campai
   hdf5::write_attribute(file, "campaign_hash", engine::campaign_hash(campaign));
   const hdf5::Dataset yaml =
       hdf5::create_string_scalar(file, layout::campaign_yaml, campaign.source_text.size());
+  write_schema_attributes(yaml, store_schema::campaign_yaml);
   write_campaign_attributes(hdf5::Group::open(file, layout::campaign), campaign);
 
   const hdf5::Group provenance = hdf5::Group::create(file, layout::provenance);
@@ -119,6 +121,9 @@ Store Store::create(MPI_Comm communicator, const std::string& path, const Campai
   if (rank == 0) {
     yaml.write_string(campaign.source_text);
     store.runs_->write_parameters(plan);
+    SeriesTable::write_scales(file, shape.relaxations);
+    StateTable::write_scales(file, layout::relaxed, 0);
+    StateTable::write_scales(file, layout::final_state, shape.relaxations);
   }
   store.flush();
   return store;

@@ -14,8 +14,10 @@
 
 #include "engine/campaign/campaign.hpp"
 #include "engine/campaign/run_plan.hpp"
-#include "hdf5/dataset.hpp"
 #include "engine/store/store_extension.hpp"
+#include "hdf5/dataset.hpp"
+#include "hdf5/dimension_scale.hpp"
+#include "store/store_schema.hpp"
 #include "tiny_campaign_text.hpp"
 
 namespace orowan::engine {
@@ -56,6 +58,78 @@ ParticleState some_state(std::size_t particles, double offset) {
     state.contacts.push_back(static_cast<std::int64_t>(i % 7));
   }
   return state;
+}
+
+// Every entry of store/store_schema.hpp is a dataset of a new store, of the entry's type,
+// labelled with its units, long_name and description, and with the dimension scales of its group
+// attached; shear_row and the scales hold the row indices docs/store.md gives.
+template <std::size_t N>
+void expect_schema_datasets(const hdf5::File& file, const std::string& group,
+                            const std::array<store_schema::Dataset, N>& table, unsigned rank) {
+  for (const store_schema::Dataset& entry : table) {
+    const std::string path = group + "/" + std::string(entry.name);
+    ASSERT_TRUE(hdf5::exists(file, path)) << path;
+    const hdf5::Dataset dataset = hdf5::Dataset::open(file, path);
+    EXPECT_EQ(dataset.dimensions().size(), rank) << path;
+    EXPECT_EQ(hdf5::read_string_attribute(dataset, "units"), entry.units) << path;
+    EXPECT_EQ(hdf5::read_string_attribute(dataset, "long_name"), entry.long_name) << path;
+    EXPECT_EQ(hdf5::read_string_attribute(dataset, "description"), entry.description) << path;
+    const hdf5::Handle type = dataset.file_type();
+    const H5T_class_t type_class = H5Tget_class(type.id());
+    switch (entry.type) {
+      case store_schema::Type::int8:
+      case store_schema::Type::int64:
+        EXPECT_EQ(type_class, H5T_INTEGER) << path;
+        EXPECT_EQ(H5Tget_size(type.id()), entry.type == store_schema::Type::int8 ? 1u : 8u);
+        break;
+      case store_schema::Type::float64:
+        EXPECT_EQ(type_class, H5T_FLOAT) << path;
+        EXPECT_EQ(H5Tget_size(type.id()), 8u) << path;
+        break;
+      case store_schema::Type::string:
+        EXPECT_EQ(hdf5::fixed_string_length(type.id()), entry.width) << path;
+        break;
+    }
+    for (unsigned dimension = 0; dimension < rank; ++dimension) {
+      EXPECT_TRUE(hdf5::has_dimension_scale(dataset, dimension)) << path << " " << dimension;
+    }
+  }
+}
+
+TEST_F(StoreTest, EveryDatasetIsLabelledAndScaledFromTheSchema) {
+  const Campaign campaign = parse_campaign(testing::tiny_campaign_yaml(), "tiny.yaml");
+  const RunPlan plan = plan_runs(campaign);
+  const std::string file = path("schema.h5");
+  {
+    Store store = Store::create(MPI_COMM_WORLD, file, campaign, plan);
+    store.close();
+  }
+  const Store store = Store::open_serial(file);
+  const hdf5::File& h5 = store.file();
+  namespace layout = store_layout;
+  expect_schema_datasets(h5, layout::runs, store_schema::run_parameters, 1);
+  expect_schema_datasets(h5, layout::runs, store_schema::run_state, 1);
+  expect_schema_datasets(h5, layout::provenance_runs, store_schema::provenance_runs, 1);
+  expect_schema_datasets(h5, layout::series, store_schema::series, 2);
+  expect_schema_datasets(h5, layout::relaxed, store_schema::particle_fields, 2);
+  expect_schema_datasets(h5, layout::final_state, store_schema::particle_fields, 2);
+  EXPECT_EQ(hdf5::read_string_attribute(hdf5::Dataset::open(h5, layout::campaign_yaml), "units"),
+            "1");
+
+  const std::vector<std::int64_t> rows = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9};
+  const std::vector<std::int64_t> shear_rows = {-1, -1, 0, 1, 2, 3, 4, 5, 6, 7};
+  const std::vector<std::int64_t> shear_run_rows = {2, 3, 4, 5, 6, 7, 8, 9};
+  EXPECT_EQ(hdf5::read_vector<std::int64_t>(h5, "/results/runs/run"), rows);
+  EXPECT_EQ(hdf5::read_vector<std::int64_t>(h5, "/provenance/runs/run"), rows);
+  EXPECT_EQ(hdf5::read_vector<std::int64_t>(h5, "/results/runs/shear_row"), shear_rows);
+  EXPECT_EQ(hdf5::read_vector<std::int64_t>(h5, "/results/series/run"), shear_run_rows);
+  EXPECT_EQ(hdf5::read_vector<std::int64_t>(h5, "/results/final/run"), shear_run_rows);
+  EXPECT_EQ(hdf5::read_vector<std::int64_t>(h5, "/results/relaxed/run"),
+            (std::vector<std::int64_t>{0, 1}));
+  EXPECT_EQ(hdf5::read_vector<std::int64_t>(h5, "/results/series/record").size(), 900u / 50u);
+  const auto particles = hdf5::read_vector<std::int64_t>(h5, "/results/final/particle");
+  ASSERT_EQ(particles.size(), 51u);
+  EXPECT_EQ(particles.back(), 50);
 }
 
 TEST_F(StoreTest, CreatesEveryDatasetWithParametersAndDerivedQuantities) {

@@ -1,0 +1,24 @@
+# Python tests (label `python`): the store's labels and dimension scales, the orowan Python
+# reader (python/orowan) and `orowan export`, on a real store of the tiny campaign made by the
+# fixture python_tiny_store (mpirun, 2 ranks, then `orowan reduce`). Run by /usr/bin/python3
+# with h5py, pandas, xarray and ASE (scripts/setup installs them).
+set(python_store_directory ${CMAKE_CURRENT_BINARY_DIR}/tiny_store)
+set(python_store ${python_store_directory}/tiny.h5)
+string(REPLACE ";" " " python_mpiexec_flags "${OROWAN_MPIEXEC_FLAGS}")
+add_test(NAME python_tiny_store
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/make_tiny_store.sh $<TARGET_FILE:orowan>
+                 ${MPIEXEC_EXECUTABLE} "${python_mpiexec_flags}"
+                 ${PROJECT_SOURCE_DIR}/campaigns/tiny.yaml ${python_store_directory})
+set_tests_properties(python_tiny_store PROPERTIES LABELS "python;reduce" TIMEOUT 600
+                     FIXTURES_SETUP python_tiny_store)
+
+foreach(test store_labels)
+  add_test(NAME python_${test}
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR}/python
+                   OROWAN_TEST_STORE=${python_store} OROWAN=$<TARGET_FILE:orowan>
+                   OROWAN_STORE_DOC=${PROJECT_SOURCE_DIR}/docs/store.md
+                   OROWAN_TEST_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR}
+                   /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_${test}.py -v)
+  set_tests_properties(python_${test} PROPERTIES LABELS "python;reduce" TIMEOUT 300
+                       FIXTURES_REQUIRED python_tiny_store)
+endforeach()
