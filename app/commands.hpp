@@ -11,12 +11,19 @@
 
 namespace orowan::app {
 
-enum ExitCode : int { done = 0, internal_error = 1, bad_input = 2, interrupted = 3, store_busy = 4 };
+enum ExitCode : int {
+  done = 0,
+  internal_error = 1,
+  bad_input = 2,
+  interrupted = 3,
+  store_busy = 4
+};
 
 void add_simulate_command(CLI::App& app, int& exit_code);  // one run of the kernel
 void add_plan_command(CLI::App& app, int& exit_code);      // runs and cost of a campaign
 void add_run_command(CLI::App& app, int& exit_code);       // a campaign over MPI into a store
 void add_status_command(CLI::App& app, int& exit_code);    // progress of a store
 void add_reduce_command(CLI::App& app, int& exit_code);    // steady values, fits, figures
+void add_export_command(CLI::App& app, int& exit_code);    // a particle state for viewers
 
 }  // namespace orowan::app

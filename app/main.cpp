@@ -1,11 +1,11 @@
 // orowan: a campaign engine for DEM simulations of a sheared 2D granular crystal holding one
 // edge dislocation. See README.md; `orowan --help` lists the subcommands.
 
-#include <cstdlib>
-#include <exception>
-
 #include <spdlog/cfg/env.h>
 #include <spdlog/spdlog.h>
+
+#include <cstdlib>
+#include <exception>
 
 #include "app/commands.hpp"
 
@@ -16,13 +16,15 @@ int main(int argc, char** argv) {
       "A serial Hertz-Mindlin DEM kernel equivalent to LAMMPS pair_style granular, farmed\n"
       "over MPI into one parallel HDF5 store, and the reduction to the study's figures."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string(OROWAN_VERSION) + " (git " + OROWAN_GIT_COMMIT + ")");
+  app.set_version_flag("--version",
+                       std::string(OROWAN_VERSION) + " (git " + OROWAN_GIT_COMMIT + ")");
   int exit_code = orowan::app::done;
   orowan::app::add_simulate_command(app, exit_code);
   orowan::app::add_plan_command(app, exit_code);
   orowan::app::add_run_command(app, exit_code);
   orowan::app::add_status_command(app, exit_code);
   orowan::app::add_reduce_command(app, exit_code);
+  orowan::app::add_export_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -12,7 +12,7 @@ add_test(NAME python_tiny_store
 set_tests_properties(python_tiny_store PROPERTIES LABELS "python;reduce" TIMEOUT 600
                      FIXTURES_SETUP python_tiny_store)
 
-foreach(test store_labels reader)
+foreach(test store_labels reader export)
   add_test(NAME python_${test}
            COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR}/python
                    OROWAN_TEST_STORE=${python_store} OROWAN=$<TARGET_FILE:orowan>
