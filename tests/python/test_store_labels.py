@@ -116,6 +116,25 @@ class StoreLabels(unittest.TestCase):
         np.testing.assert_array_equal(shear_row[:relaxations], -1)
         np.testing.assert_array_equal(shear_row[relaxations:], np.arange(series_runs.size))
 
+    def test_xarray_sees_named_dimensions(self):
+        try:
+            import h5netcdf  # noqa: F401
+            import xarray as xr
+        except ImportError:
+            self.skipTest("xarray with h5netcdf is not installed")
+        expected = {"results/runs": {"run": 10}, "provenance/runs": {"run": 10},
+                    "results/series": {"run": 8, "record": 100},
+                    "results/relaxed": {"run": 2, "particle": 245},
+                    "results/final": {"run": 8, "particle": 245}}  # campaigns/tiny.yaml
+        for group, sizes in expected.items():
+            with self.subTest(group=group), xr.open_dataset(STORE, group=group,
+                                                            engine="h5netcdf") as data:
+                self.assertEqual(dict(data.sizes), sizes)
+        with xr.open_dataset(STORE, group="results/series", engine="h5netcdf") as series:
+            self.assertEqual(series["sigma_xy"].dims, ("run", "record"))
+            self.assertEqual(series["sigma_xy"].attrs["units"], "Pa")
+            self.assertEqual(list(series["run"].values), list(range(2, 10)))
+
 
 if __name__ == "__main__":
     unittest.main()
