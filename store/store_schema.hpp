@@ -2,7 +2,8 @@
 // Every dataset of the store, in one table: name, HDF5 type, unit, long name and description.
 // The writer (engine/store/) creates the datasets from these tables and writes `units`,
 // `long_name` and `description` attributes on each; docs/store.md's dataset list is generated
-// from them (scripts/store_schema_doc, checked by a test), and readers find units in the file.
+// from them (build/tests/store/store_schema_doc --write docs/store.md; the test
+// store_schema_doc_current fails when they differ), and readers find the units in the file.
 //
 // Units are SI, "1" for a dimensionless number (counts, codes, indices and strings too), as in
 // CF conventions. Row and column meanings are in docs/store.md.

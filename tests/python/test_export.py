@@ -99,6 +99,18 @@ class Export(unittest.TestCase):
         np.testing.assert_array_equal(table[:, 3], self.final["y"])
         np.testing.assert_array_equal(table[:, 8], self.final["omega"])
 
+    def test_lammps_dump_reads_in_ase(self):
+        import ase.io
+
+        atoms = ase.io.read(export(self.run_id, "ase.dump", "--format", "lammps-dump"),
+                            format="lammps-dump-text")
+        self.assertEqual(len(atoms), self.count)
+        np.testing.assert_allclose(atoms.get_positions()[:, 0], self.final["x"],
+                                   rtol=0, atol=1e-15)
+        np.testing.assert_allclose(atoms.get_positions()[:, 1], self.final["y"],
+                                   rtol=0, atol=1e-15)
+        self.assertEqual(list(atoms.pbc), [True, False, True])
+
     def test_unknown_run_is_refused(self):
         result = subprocess.run([OROWAN, "export", STORE, "--run", "0000000000000000", "-o",
                                  os.path.join(DIRECTORY, "none.xyz")], capture_output=True)
