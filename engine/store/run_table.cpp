@@ -19,6 +19,15 @@ constexpr const char* integer_parameters[] = {
 constexpr const char* real_parameters[] = {
     "alpha", "shear_rate", "friction", "restitution", "time_step", "L", "H", "b", "v_d", "v_s"};
 
+// Every parameter written by name below is a column of the schema.
+template <std::size_t N>
+constexpr bool in_schema(const char* const (&names)[N]) {
+  for (const char* name : names)
+    if (store_schema::find(store_schema::run_parameters, name) == nullptr) return false;
+  return true;
+}
+static_assert(in_schema(integer_parameters) && in_schema(real_parameters));
+
 template <class T>
 void write_one(const Dataset& column, std::size_t row, T value) {
   column.write_rows<T>(row, std::span<const T>(&value, 1));
