@@ -20,22 +20,27 @@ def main():
         sys.exit(__doc__)
     with orowan.open_store(sys.argv[1]) as store:
         runs = store.runs()
-        if len(sys.argv) == 2:
-            columns = ["id", "kind", "N_x", "N_y", "alpha", "restitution", "shear_rate",
-                       "friction", "status"]
-            print(runs[columns].replace({"status": STATUS}).to_string())
-            print("units:", {name: runs.attrs["units"][name] for name in columns})
+        if len(sys.argv) == 2:  # one line per run: row, id, kind, parameters, status
+            for row, run in runs.iterrows():
+                kind = "shear" if run["kind"] == 1 else "relaxation"
+                print(f"{row:5d} {run['id']} {kind:10s} N_x={run['N_x']} N_y={run['N_y']} "
+                      f"alpha={run['alpha']:g} e={run['restitution']:g} "
+                      f"rate={run['shear_rate']:g} mu_p={run['friction']:g} "
+                      f"{STATUS[int(run['status'])]}")
+            units = runs.attrs["units"]
+            print(f"units: rate {units.get('shear_rate', '')}, L {units.get('L', '')}, time_step "
+                  f"{units.get('time_step', '')}")
             return
         run = runs[runs["id"] == sys.argv[2]].iloc[0]
         print("status", STATUS[int(run["status"])], "reason", run["failure_reason"] or "-")
         if run["kind"] == 1:  # a shear run: its records and final state
             series = store.series(run["id"])
             last = series.iloc[len(series) * 4 // 5:]  # the final 20% of the records
-            units = series.attrs["units"]
+            units = series.attrs["units"]  # empty for a store written before the labels
             print(f"{len(series)} records to strain {series['strain'].iloc[-1]:.4g}; over the "
                   f"final 20%: mean sigma_xy {last['sigma_xy'].mean():.4g} "
-                  f"{units['sigma_xy']}, mean sigma_yy {last['sigma_yy'].mean():.4g} "
-                  f"{units['sigma_yy']}")
+                  f"{units.get('sigma_xy', '')}, mean sigma_yy {last['sigma_yy'].mean():.4g} "
+                  f"{units.get('sigma_yy', '')}")
         state = store.state(run["id"])
         print(f"{len(state)} particles, mean contacts {state['contacts'].mean():.3f}")
 
