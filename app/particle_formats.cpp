@@ -40,9 +40,8 @@ void write_extended_xyz(std::ostream& out, const ParticleFrame& frame) {
              frame.length, y_high - y_low, d, y_low, -0.5 * d, frame.run_id, frame.state_name,
              frame.step, frame.time_step);
   for (std::size_t i = 0; i < s.size(); ++i) {
-    fmt::print(out, "{} {} {} 0 {} {} 0 {} {} {}\n",
-               static_cast<int>(particle_type(frame, i)), s.x[i], s.y[i], s.vx[i], s.vy[i],
-               s.omega[i], 0.5 * d, s.contacts[i]);
+    fmt::print(out, "{} {} {} 0 {} {} 0 {} {} {}\n", static_cast<int>(particle_type(frame, i)),
+               s.x[i], s.y[i], s.vx[i], s.vy[i], s.omega[i], 0.5 * d, s.contacts[i]);
   }
 }
 
@@ -53,8 +52,7 @@ void write_lammps_dump(std::ostream& out, const ParticleFrame& frame) {
   fmt::print(out, "ITEM: TIMESTEP\n{}\n", frame.step);
   fmt::print(out, "ITEM: NUMBER OF ATOMS\n{}\n", s.size());
   fmt::print(out, "ITEM: BOX BOUNDS pp ff pp\n");
-  fmt::print(out, "0 {}\n{} {}\n{} {}\n", frame.length, y_low, y_high,
-             -0.5 * d, 0.5 * d);
+  fmt::print(out, "0 {}\n{} {}\n{} {}\n", frame.length, y_low, y_high, -0.5 * d, 0.5 * d);
   fmt::print(out, "ITEM: ATOMS id type x y z vx vy vz omegaz radius contacts\n");
   for (std::size_t i = 0; i < s.size(); ++i) {
     fmt::print(out, "{} {} {} {} 0 {} {} 0 {} {} {}\n", i + 1,
