@@ -29,19 +29,4 @@ inline ContactConstants make_contact_constants(const Material& material, double 
   return constants;
 }
 
-// What a pair loop hands to a contact law: relative state of sphere i with respect to j.
-struct PairKinematics {
-  double dx, dy;      // r_i - r_j (periodic image applied) [m]
-  double dvx, dvy;    // v_i - v_j [m/s]
-  double spin_sum;    // omega_i + omega_j [rad/s] (only read by laws that need rotation)
-};
-
-// What a contact law returns: the force on i from j (the force on j is its negative), the
-// torque it exerts on each of i and j (same sign on both, lever arm d/2 - xi/2), and the overlap.
-struct PairForce {
-  double fx, fy;    // [N]
-  double torque;    // [N m], about z, added to both spheres
-  double overlap;   // xi = d - r [m], 0 when not touching
-};
-
 }  // namespace orowan::kernel

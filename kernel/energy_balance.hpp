@@ -1,8 +1,9 @@
 #pragma once
 // Energy balance of the sheared layer: optional diagnostics (Simulation::enable_energy_balance).
-// Off, nothing here runs; on, it adds one pass over the listed pairs and a few over the
-// particles per step (a run takes about twice as long), and the trajectory stays bit for
-// bit the same.
+// Off, nothing here runs; on, the pair loop runs in its energy mode (pair_loop.hpp: the force
+// split of contact_force_split.hpp, one more pass over the listed pairs) and the meter adds a few
+// passes over the particles per step (a run takes about twice as long), and the trajectory stays
+// bit for bit the same.
 //
 // Over the interval since the balance was started, the work done on the mobile particles by the
 // moving top wall goes into their kinetic energy and the contacts' elastic energy, or is
@@ -49,10 +50,8 @@
 
 #include <vector>
 
-#include "contact_constants.hpp"
-#include "neighbor_list.hpp"
+#include "contact_force_split.hpp"
 #include "particles.hpp"
-#include "tangential_history.hpp"
 
 namespace orowan::kernel {
 
@@ -79,35 +78,21 @@ struct EnergyBalance {
 // Kinetic energy of the mobile particles, sum 1/2 m v^2 + 1/2 I omega^2 [J].
 double mobile_kinetic_energy(const Particles& particles, double mass, double inertia);
 
-// The contact forces of one evaluation split by part and summed per particle (all particles,
-// walls included), and the contacts' stored energies.
-struct ContactForceSplit {
-  std::vector<double> hertz_x, hertz_y;                               // k_n xi^{3/2} n [N]
-  std::vector<double> damping_x, damping_y;                           // -eta v_n n [N]
-  std::vector<double> tangential_x, tangential_y, tangential_torque;  // the rest [N], [N m]
-  double normal_elastic_energy = 0.0;                                 // U_n [J]
-  double tangential_elastic_energy = 0.0;                             // U_t [J]
-};
-
 // Accumulates the balance step by step (Simulation calls it when the balance is enabled).
 class EnergyBalanceMeter {
  public:
-  // Starts the balance at the current state. `evaluated` holds the positions and the contact
-  // forces of the last evaluation, and the velocities (and spins) that evaluation used;
-  // `run_history` (frictional law only, else null) the tangential history in run order.
-  // `kinetic_energy` is K now (full-step velocities).
-  void start(const ContactConstants& constants, const NeighborList& list,
-             const Particles& evaluated, const TangentialHistory* run_history,
-             double kinetic_energy);
+  // Starts the balance at the current state: `split` is that of the last evaluation of the
+  // forces, `kinetic_energy` K now (full-step velocities).
+  void start(double time_step, const ContactForceSplit& split, double kinetic_energy);
 
-  // First half of a step: the last evaluation's forces with the half-step velocities of
-  // `particles` (after the drift and the wall's move, before the new forces).
-  void add_work_before_forces(const Particles& particles);
+  // First half of a step: the last evaluation's forces (`split`, the one given last) with the
+  // half-step velocities of `particles` (after the drift and the wall's move, before the new
+  // forces).
+  void add_work_before_forces(const ContactForceSplit& split, const Particles& particles);
 
-  // Second half: splits the new forces (evaluated from `particles`' positions and velocities,
-  // still the half-step ones: before the final half kick) and adds their work.
-  void add_work_after_forces(const NeighborList& list, const Particles& particles,
-                             const TangentialHistory* run_history);
+  // Second half: the split of the new forces, evaluated from `particles`' positions and
+  // velocities (still the half-step ones: before the final half kick), and their work.
+  void add_work_after_forces(const ContactForceSplit& split, const Particles& particles);
 
   // The terms since start(), with the current kinetic energy K.
   EnergyBalance balance(double kinetic_energy) const;
@@ -116,11 +101,11 @@ class EnergyBalanceMeter {
   struct StepWork {
     double hertz = 0.0, damping = 0.0, tangential = 0.0, wall = 0.0;  // [J]
   };
-  StepWork half_step_work(const Particles& particles) const;
+  StepWork half_step_work(const ContactForceSplit& split, const Particles& particles) const;
   void add(const StepWork& work);
 
-  ContactConstants constants_;
-  ContactForceSplit split_;  // of the last evaluation
+  double time_step_ = 0.0;                                  // dt [s]
+  double normal_elastic_ = 0.0, tangential_elastic_ = 0.0;  // U_n, U_t now [J]
   double start_kinetic_ = 0.0, start_normal_elastic_ = 0.0, start_tangential_elastic_ = 0.0;
   double hertz_work_ = 0.0, damping_work_ = 0.0, tangential_work_ = 0.0;  // by the contacts [J]
   double wall_work_ = 0.0;                                                // by the wall drive [J]

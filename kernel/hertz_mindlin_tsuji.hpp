@@ -39,7 +39,9 @@
 // Why stages: each is a chain of at most three dependent square roots or divisions. As one loop
 // body the chain was ~150 cycles long, too long for the processor to overlap iterations, and
 // the loop ran 3x slower than its instruction count allows. `evaluate` runs both stages on one
-// pair (the same code and the same rounding).
+// pair (the same code and the same rounding). With `Energy` (steps of the energy balance) the
+// stages also pass on and return the normal force's parts (contact_law.hpp); off, they compile
+// to the code without them.
 
 #include <cmath>
 #include <cstddef>
@@ -65,12 +67,22 @@ struct HertzMindlinTsuji {
     normal_force,      // F_n [N]
     tangential_speed,  // w = v_t.t [m/s]
     inverse_spring,    // 1 / (k_t sqrt(xi)) [m/N], inf off contact
+    elastic_force,     // k_n xi^{3/2} [N] (Energy only)
+    damping_force,     // -eta (v_i - v_j).n [N] (Energy only)
     column_count
   };
 
+  // The energy of the Mindlin spring of a pair, 1/2 k_t sqrt(xi) |h|^2 [J] (energy_balance.hpp:
+  // not a potential of the spring force, since the stiffness changes with xi).
+  static double history_energy(const ContactConstants& c, double sqrt_overlap, double history_x,
+                               double history_y) {
+    return 0.5 * c.tangential_stiffness * sqrt_overlap *
+           (history_x * history_x + history_y * history_y);
+  }
+
   // Stage 1.
-  template <class Columns>
-  void contact(const PairKinematics& k, Columns column, std::size_t p) const {
+  template <bool Energy = false, class Columns>
+  void contact(const PairInput& k, Columns column, std::size_t p) const {
     const ContactConstants& c = constants;
     const NormalContact n = hertz_tsuji_normal(c, k);
     // Slip at the contact point (LAMMPS uses the full radii here).
@@ -85,11 +97,15 @@ struct HertzMindlinTsuji {
     column(tangential_speed, p) = n.nx * k.dvy - n.ny * k.dvx - spin;
     // For the history reset of stage 2; computed here, off the critical path of both stages.
     column(inverse_spring, p) = 1.0 / (c.tangential_stiffness * n.sqrt_overlap);
+    if constexpr (Energy) {
+      column(elastic_force, p) = n.elastic_force;
+      column(damping_force, p) = -n.damping * n.normal_velocity;
+    }
   }
 
   // Stage 2: steps 1-2 (unless UpdateHistory is false: first evaluation of a run), 3, 4, 5.
-  template <bool UpdateHistory, class Columns>
-  PairForce tangential(Columns column, std::size_t p, double& history_x, double& history_y) const {
+  template <bool UpdateHistory, bool Energy = false, class Columns>
+  PairOutput tangential(Columns column, std::size_t p, double& history_x, double& history_y) const {
     const ContactConstants& c = constants;
     const double nx = column(normal_x, p), ny = column(normal_y, p);
     const double w = column(tangential_speed, p);
@@ -152,18 +168,32 @@ struct HertzMindlinTsuji {
     const double xi = column(overlap, p);
     const double lever_arm = 0.5 * c.diameter - 0.5 * xi;
     const double normal_total = force + force_n;
-    return {nx * normal_total - ny * force_t, ny * normal_total + nx * force_t,
-            -lever_arm * force_t, xi};
+    PairOutput out;
+    out.fx = nx * normal_total - ny * force_t;
+    out.fy = ny * normal_total + nx * force_t;
+    out.torque = -lever_arm * force_t;
+    out.overlap = xi;
+    if constexpr (Energy) {
+      out.normal_x = nx;
+      out.normal_y = ny;
+      out.elastic_force = column(elastic_force, p);
+      out.damping_force = column(damping_force, p);
+      out.elastic_energy = hertz_elastic_energy(c.normal_stiffness, xi);
+    }
+    return out;
   }
 
   // The whole law for one pair: both stages in a row.
-  PairForce evaluate(const PairKinematics& k, double& history_x, double& history_y,
-                     bool update_history) const {
+  PairOutput evaluate(const PairInput& k, bool update_history) const {
     double values[column_count];
     const StageColumns<1> column{values};
-    contact(k, column, 0);
-    return update_history ? tangential<true>(column, 0, history_x, history_y)
-                          : tangential<false>(column, 0, history_x, history_y);
+    contact<true>(k, column, 0);
+    double hx = k.history_x, hy = k.history_y;
+    PairOutput out = update_history ? tangential<true, true>(column, 0, hx, hy)
+                                    : tangential<false, true>(column, 0, hx, hy);
+    out.history_x = hx;
+    out.history_y = hy;
+    return out;
   }
 };
 

@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "contact_constants.hpp"
+#include "contact_law.hpp"
 
 namespace orowan::kernel {
 
@@ -29,14 +30,16 @@ inline double hertz_elastic_energy(double normal_stiffness, double overlap) {
 // The normal contact of one pair, kept for the tangential sub-model.
 struct NormalContact {
   bool touching;
-  double nx, ny;        // unit normal from j to i
-  double overlap;       // xi [m]
-  double sqrt_overlap;  // sqrt(xi)
-  double damping;       // eta [kg/s]
-  double force;         // F_n [N], positive = repulsive
+  double nx, ny;           // unit normal from j to i
+  double overlap;          // xi [m]
+  double sqrt_overlap;     // sqrt(xi)
+  double damping;          // eta [kg/s]
+  double normal_velocity;  // (v_i - v_j).n = -v_n [m/s]
+  double elastic_force;    // k_n xi^{3/2} [N]
+  double force;            // F_n [N], positive = repulsive
 };
 
-inline NormalContact hertz_tsuji_normal(const ContactConstants& c, const PairKinematics& k) {
+inline NormalContact hertz_tsuji_normal(const ContactConstants& c, const PairInput& k) {
   NormalContact n;
   const double r2 = k.dx * k.dx + k.dy * k.dy;
   const double d2 = c.diameter * c.diameter;
@@ -48,10 +51,24 @@ inline NormalContact hertz_tsuji_normal(const ContactConstants& c, const PairKin
   n.overlap = c.diameter - r;
   n.sqrt_overlap = std::sqrt(n.overlap);
   n.damping = c.damping_prefactor * std::sqrt(n.sqrt_overlap);
-  const double normal_velocity = k.dvx * n.nx + k.dvy * n.ny;  // = -v_n
-  n.force = hertz_elastic_force(c.normal_stiffness, n.overlap, n.sqrt_overlap) -
-            n.damping * normal_velocity;
+  n.normal_velocity = k.dvx * n.nx + k.dvy * n.ny;
+  n.elastic_force = hertz_elastic_force(c.normal_stiffness, n.overlap, n.sqrt_overlap);
+  n.force = n.elastic_force - n.damping * n.normal_velocity;
   return n;
+}
+
+// The normal contact as a law's output: force F_n n, and its parts for the energy balance.
+inline PairOutput normal_contact_output(const ContactConstants& c, const NormalContact& n) {
+  PairOutput out;
+  out.fx = n.force * n.nx;
+  out.fy = n.force * n.ny;
+  out.overlap = n.overlap;
+  out.normal_x = n.nx;
+  out.normal_y = n.ny;
+  out.elastic_force = n.elastic_force;
+  out.damping_force = -n.damping * n.normal_velocity;
+  out.elastic_energy = hertz_elastic_energy(c.normal_stiffness, n.overlap);
+  return out;
 }
 
 struct HertzTsuji {
@@ -59,9 +76,9 @@ struct HertzTsuji {
   static constexpr bool needs_rotation = false;
   ContactConstants constants;
 
-  PairForce evaluate(const PairKinematics& k) const {
-    const NormalContact n = hertz_tsuji_normal(constants, k);
-    return {n.force * n.nx, n.force * n.ny, 0.0, n.overlap};
+  // The frictionless law has no history: `update_history` is ignored, h stays 0.
+  PairOutput evaluate(const PairInput& k, bool /*update_history*/ = true) const {
+    return normal_contact_output(constants, hertz_tsuji_normal(constants, k));
   }
 };
 

@@ -10,7 +10,10 @@
 //      evaluated in its stages (contact, then tangential), one pass each over a block of pairs;
 //   2. per run (SIMD): add the pair forces to the first members, subtract them from the second
 //      (and the torques to both); then velocity Verlet's final half kick if asked for;
-//   3. on recording steps (SIMD): virial, contact count, elastic energy, largest overlap.
+//   3. on recording steps (SIMD): virial, contact count, elastic energy, largest overlap;
+//   4. in the energy mode (steps of the energy balance only, a template flag compiled out of
+//      the other steps): the force split of contact_force_split.hpp, from the normal parts
+//      pass 1 then also keeps per pair.
 // The history, the pair forces and the recording arrays are in run order. A law without
 // `needs_rotation` never reads spins or writes torques; one without `needs_history` has no
 // history arrays at all. Every order of summation is fixed by the list, so results depend on
@@ -22,6 +25,8 @@
 #include <vector>
 
 #include "contact_constants.hpp"
+#include "contact_force_split.hpp"
+#include "contact_law.hpp"
 #include "hertz_tsuji.hpp"
 #include "neighbor_list.hpp"
 #include "particles.hpp"
@@ -44,6 +49,8 @@ struct PairScratch {
   std::vector<double> fx, fy, torque;
   std::vector<double> dx, dy, overlap;  // recording steps only
   std::vector<double> columns;          // staged laws: what a stage passes to the next
+  // Energy mode: the normal parts of the pair force [N] and the Hertz energy [J].
+  std::vector<double> elastic_x, elastic_y, damping_x, damping_y, elastic_energy;
 };
 
 namespace pair_loop_detail {
@@ -57,9 +64,27 @@ T* element(std::vector<T>& v, std::size_t offset) {
   return v.empty() ? nullptr : v.data() + offset;
 }
 
+// Where pass 1 of the energy mode keeps the normal parts of the pairs from `offset` on.
+struct PairEnergyParts {
+  double *elastic_x, *elastic_y, *damping_x, *damping_y, *elastic_energy;
+  PairEnergyParts(PairScratch& scratch, std::size_t offset)
+      : elastic_x(element(scratch.elastic_x, offset)),
+        elastic_y(element(scratch.elastic_y, offset)),
+        damping_x(element(scratch.damping_x, offset)),
+        damping_y(element(scratch.damping_y, offset)),
+        elastic_energy(element(scratch.elastic_energy, offset)) {}
+  void store(std::size_t k, const PairOutput& out) const {
+    elastic_x[k] = out.elastic_force * out.normal_x;
+    elastic_y[k] = out.elastic_force * out.normal_y;
+    damping_x[k] = out.damping_force * out.normal_x;
+    damping_y[k] = out.damping_force * out.normal_y;
+    elastic_energy[k] = out.elastic_energy;
+  }
+};
+
 // Pass 1 (a one-stage law) or its first stage (a staged law, into the columns from row
 // `row`) for the pairs offset .. offset + count - 1 of `run`.
-template <class Law, bool Record>
+template <class Law, bool Record, bool Energy>
 void evaluate_run(const Law law, const NeighborList::Run& run, std::size_t offset,
                   std::size_t count, std::size_t row, const Particles& particles,
                   PairScratch& scratch) {
@@ -80,35 +105,37 @@ void evaluate_run(const Law law, const NeighborList::Run& run, std::size_t offse
   double* const pair_dx = element(scratch.dx, q0);
   double* const pair_dy = element(scratch.dy, q0);
   double* const pair_overlap = element(scratch.overlap, q0);
+  const PairEnergyParts energy(scratch, q0);
   const StageColumns<stage_block> columns{scratch.columns.data()};
 #pragma omp simd
   for (std::size_t k = 0; k < count; ++k) {
     const std::ptrdiff_t i = static_cast<std::ptrdiff_t>(k), j = i + step;
-    PairKinematics kinematics;
-    kinematics.dx = x[i] - x[j] - shift;
-    kinematics.dy = y[i] - y[j];
-    kinematics.dvx = vx[i] - vx[j];
-    kinematics.dvy = vy[i] - vy[j];
-    kinematics.spin_sum = Law::needs_rotation ? omega[i] + omega[j] : 0.0;
+    PairInput input;
+    input.dx = x[i] - x[j] - shift;
+    input.dy = y[i] - y[j];
+    input.dvx = vx[i] - vx[j];
+    input.dvy = vy[i] - vy[j];
+    input.spin_sum = Law::needs_rotation ? omega[i] + omega[j] : 0.0;
     if constexpr (Record) {
-      pair_dx[k] = kinematics.dx;
-      pair_dy[k] = kinematics.dy;
+      pair_dx[k] = input.dx;
+      pair_dy[k] = input.dy;
     }
     if constexpr (Law::needs_history) {
-      law.contact(kinematics, columns, row + k);
+      law.template contact<Energy>(input, columns, row + k);
     } else {
-      const PairForce force = law.evaluate(kinematics);
-      pair_fx[k] = force.fx;
-      pair_fy[k] = force.fy;
-      if constexpr (Law::needs_rotation) pair_torque[k] = force.torque;
-      if constexpr (Record) pair_overlap[k] = force.overlap;
+      const PairOutput out = law.evaluate(input, /*update_history=*/true);
+      pair_fx[k] = out.fx;
+      pair_fy[k] = out.fy;
+      if constexpr (Law::needs_rotation) pair_torque[k] = out.torque;
+      if constexpr (Record || Energy) pair_overlap[k] = out.overlap;
+      if constexpr (Energy) energy.store(k, out);
     }
   }
 }
 
 // The second stage of a staged law for the pairs q0 .. q0 + count - 1 (run order), from the
 // columns.
-template <class Law, bool Record, bool UpdateHistory>
+template <class Law, bool Record, bool UpdateHistory, bool Energy>
 void evaluate_second_stage(const Law law, std::size_t q0, std::size_t count,
                            TangentialHistory& history, PairScratch& scratch) {
   double* const pair_fx = scratch.fx.data() + q0;
@@ -117,27 +144,29 @@ void evaluate_second_stage(const Law law, std::size_t q0, std::size_t count,
   double* const pair_overlap = element(scratch.overlap, q0);
   double* const history_x = history.x.data() + q0;
   double* const history_y = history.y.data() + q0;
+  const PairEnergyParts energy(scratch, q0);
   const StageColumns<stage_block> columns{scratch.columns.data()};
 #pragma omp simd
   for (std::size_t k = 0; k < count; ++k) {
-    const PairForce force =
-        law.template tangential<UpdateHistory>(columns, k, history_x[k], history_y[k]);
-    pair_fx[k] = force.fx;
-    pair_fy[k] = force.fy;
-    pair_torque[k] = force.torque;
-    if constexpr (Record) pair_overlap[k] = force.overlap;
+    const PairOutput out =
+        law.template tangential<UpdateHistory, Energy>(columns, k, history_x[k], history_y[k]);
+    pair_fx[k] = out.fx;
+    pair_fy[k] = out.fy;
+    pair_torque[k] = out.torque;
+    if constexpr (Record || Energy) pair_overlap[k] = out.overlap;
+    if constexpr (Energy) energy.store(k, out);
   }
 }
 
-template <class Law, bool Record, bool UpdateHistory>
+template <class Law, bool Record, bool UpdateHistory, bool Energy>
 void evaluate_pairs(const Law& law, const NeighborList& list, const Particles& particles,
                     TangentialHistory& history, PairScratch& scratch) {
   // (The loops below take the law by value: a local copy, which their stores cannot alias, so
   // its constants stay in registers instead of being reloaded in every iteration.)
   if constexpr (!Law::needs_history) {
     for (const NeighborList::Run& run : list.runs) {
-      evaluate_run<Law, Record>(law, run, 0, static_cast<std::size_t>(run.length), 0, particles,
-                                scratch);
+      evaluate_run<Law, Record, Energy>(law, run, 0, static_cast<std::size_t>(run.length), 0,
+                                        particles, scratch);
     }
   } else {
     // Blocks of stage_block pairs in run order: the first stage run by run over the block, then
@@ -151,12 +180,12 @@ void evaluate_pairs(const Law& law, const NeighborList& list, const Particles& p
         const std::size_t begin = static_cast<std::size_t>(run.begin);
         const std::size_t end = begin + static_cast<std::size_t>(run.length);
         const std::size_t from = std::max(begin, block), to = std::min(end, block_end);
-        evaluate_run<Law, Record>(law, run, from - begin, to - from, from - block, particles,
-                                  scratch);
+        evaluate_run<Law, Record, Energy>(law, run, from - begin, to - from, from - block,
+                                          particles, scratch);
         if (end > block_end) break;  // the run continues in the next block
       }
-      evaluate_second_stage<Law, Record, UpdateHistory>(law, block, block_end - block, history,
-                                                        scratch);
+      evaluate_second_stage<Law, Record, UpdateHistory, Energy>(law, block, block_end - block,
+                                                                history, scratch);
     }
   }
 }
@@ -248,38 +277,164 @@ inline void sum_pair_observables(const NeighborList& list, const PairScratch& sc
   sums.max_overlap = max_overlap;
 }
 
-}  // namespace pair_loop_detail
+// Pass 4 (energy mode): the split of the forces just summed into particles.fx, fy, torque, from
+// the normal parts pass 1 kept per pair and the history the evaluation left (run order). Per
+// block of pairs of a run: the energies, then the sums onto the first and the second members.
+constexpr std::size_t split_block = 256;
 
-// Forces (and torques) on all particles from the listed pairs, with the history in the list's
-// run order; `sums` (recording steps) gets the virial and contact sums; `kick`, if given, is
-// applied to the mobile particles once their forces are summed (velocity Verlet's final half
-// kick). `update_history` is false only for the first evaluation of a
-// run (LAMMPS `setup`), see hertz_mindlin_tsuji.hpp.
-template <class Law, bool Record>
-void compute_pair_forces(const Law& law, const NeighborList& list, Particles& particles,
-                         TangentialHistory& history, bool update_history, PairScratch& scratch,
-                         PairSums* sums, const HalfKick* kick = nullptr) {
+template <class Law>
+void sum_contact_force_split(const ContactConstants& c, const NeighborList& list,
+                             const PairScratch& scratch, const Particles& p,
+                             const TangentialHistory& history, ContactForceSplit& split) {
+  const std::size_t count = p.size();
+  for (auto* part : {&split.hertz_x, &split.hertz_y, &split.damping_x, &split.damping_y}) {
+    part->assign(count, 0.0);
+  }
+  double normal_energy = 0.0, tangential_energy = 0.0;
+  for (const NeighborList::Run& run : list.runs) {
+    const std::size_t length = static_cast<std::size_t>(run.length);
+    const std::ptrdiff_t step = run.second - run.first;
+    for (std::size_t offset = 0; offset < length; offset += split_block) {
+      const std::size_t pairs = std::min(split_block, length - offset);
+      const std::size_t i0 = static_cast<std::size_t>(run.first) + offset;
+      const std::size_t q0 = static_cast<std::size_t>(run.begin) + offset;  // run order
+      const double* const elastic_energy = scratch.elastic_energy.data() + q0;
+      const double* const overlap = scratch.overlap.data() + q0;
+      const double* const history_x = Law::needs_history ? history.x.data() + q0 : nullptr;
+      const double* const history_y = Law::needs_history ? history.y.data() + q0 : nullptr;
+#pragma omp simd reduction(+ : normal_energy, tangential_energy)
+      for (std::size_t k = 0; k < pairs; ++k) {
+        normal_energy += elastic_energy[k];
+        if constexpr (Law::needs_history) {
+          // h is 0 off contact.
+          tangential_energy +=
+              Law::history_energy(c, std::sqrt(overlap[k]), history_x[k], history_y[k]);
+        }
+      }
+      // The two members' ranges may overlap (j = i + 1 along a row): one loop each.
+      for (const auto& [first, sign] : {std::pair{i0, 1.0}, std::pair{i0 + step, -1.0}}) {
+        const double* const hertz_x = scratch.elastic_x.data() + q0;
+        const double* const hertz_y = scratch.elastic_y.data() + q0;
+        const double* const damping_x = scratch.damping_x.data() + q0;
+        const double* const damping_y = scratch.damping_y.data() + q0;
+        double* const sum_hertz_x = split.hertz_x.data() + first;
+        double* const sum_hertz_y = split.hertz_y.data() + first;
+        double* const sum_damping_x = split.damping_x.data() + first;
+        double* const sum_damping_y = split.damping_y.data() + first;
+#pragma omp simd
+        for (std::size_t k = 0; k < pairs; ++k) {
+          sum_hertz_x[k] += sign * hertz_x[k];
+          sum_hertz_y[k] += sign * hertz_y[k];
+          sum_damping_x[k] += sign * damping_x[k];
+          sum_damping_y[k] += sign * damping_y[k];
+        }
+      }
+    }
+  }
+  split.normal_elastic_energy = normal_energy;
+  split.tangential_elastic_energy = tangential_energy;
+  if constexpr (!Law::needs_history) {
+    split.tangential_x.clear();
+    split.tangential_y.clear();
+    split.tangential_torque.clear();
+    return;
+  }
+  split.tangential_x.resize(count);
+  split.tangential_y.resize(count);
+  split.tangential_torque.resize(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    split.tangential_x[i] = p.fx[i] - split.hertz_x[i] - split.damping_x[i];
+    split.tangential_y[i] = p.fy[i] - split.hertz_y[i] - split.damping_y[i];
+    split.tangential_torque[i] = p.torque[i];
+  }
+}
+
+// Sizes the per-pair arrays the passes of one evaluation write.
+template <class Law, bool Record, bool Energy>
+void size_scratch(const NeighborList& list, PairScratch& scratch) {
   const std::size_t pair_count = list.size();
   scratch.fx.resize(pair_count);
   scratch.fy.resize(pair_count);
   if constexpr (Law::needs_rotation) scratch.torque.resize(pair_count);
-  if constexpr (Law::needs_history) {
-    scratch.columns.resize(Law::column_count * pair_loop_detail::stage_block);
-  }
+  if constexpr (Law::needs_history) scratch.columns.resize(Law::column_count * stage_block);
   if constexpr (Record) {
     scratch.dx.resize(pair_count);
     scratch.dy.resize(pair_count);
-    scratch.overlap.resize(pair_count);
   }
+  if constexpr (Record || Energy) scratch.overlap.resize(pair_count);
+  if constexpr (Energy) {
+    for (auto* part : {&scratch.elastic_x, &scratch.elastic_y, &scratch.damping_x,
+                       &scratch.damping_y, &scratch.elastic_energy}) {
+      part->resize(pair_count);
+    }
+  }
+}
 
-  using namespace pair_loop_detail;
+template <class Law, bool Record, bool Energy>
+void compute_pair_forces(const Law& law, const NeighborList& list, Particles& particles,
+                         TangentialHistory& history, bool update_history, PairScratch& scratch,
+                         PairSums* sums, const HalfKick* kick, ContactForceSplit* split) {
+  size_scratch<Law, Record, Energy>(list, scratch);
   if (update_history || !Law::needs_history) {
-    evaluate_pairs<Law, Record, true>(law, list, particles, history, scratch);
+    evaluate_pairs<Law, Record, true, Energy>(law, list, particles, history, scratch);
   } else {
-    evaluate_pairs<Law, Record, false>(law, list, particles, history, scratch);
+    evaluate_pairs<Law, Record, false, Energy>(law, list, particles, history, scratch);
   }
   sum_pair_forces<Law::needs_rotation>(list, scratch, particles, kick);
   if constexpr (Record) sum_pair_observables(list, scratch, law.constants.normal_stiffness, *sums);
+  if constexpr (Energy) {
+    sum_contact_force_split<Law>(law.constants, list, scratch, particles, history, *split);
+  }
+}
+
+}  // namespace pair_loop_detail
+
+// What an evaluation of the pair forces produces beyond the forces and torques on the particles.
+struct PairLoopOutputs {
+  PairSums* sums = nullptr;            // recording steps: the virial and contact sums
+  const HalfKick* kick = nullptr;      // applied to the mobile particles once their forces are
+                                       // summed (velocity Verlet's final half kick)
+  ContactForceSplit* split = nullptr;  // energy mode: the force split of the energy balance
+};
+
+// Forces (and torques) on all particles from the listed pairs, with the history in the list's
+// run order, and the outputs asked for. `update_history` is false only for the first evaluation
+// of a run (LAMMPS `setup`), see hertz_mindlin_tsuji.hpp. Each combination of outputs is its own
+// instance of the loop, so the normal steps carry no code of the others.
+template <class Law>
+void compute_pair_forces(const Law& law, const NeighborList& list, Particles& particles,
+                         TangentialHistory& history, bool update_history, PairScratch& scratch,
+                         const PairLoopOutputs& outputs = {}) {
+  using pair_loop_detail::compute_pair_forces;
+  const auto run = [&]<bool Record, bool Energy>() {
+    compute_pair_forces<Law, Record, Energy>(law, list, particles, history, update_history, scratch,
+                                             outputs.sums, outputs.kick, outputs.split);
+  };
+  const bool record = outputs.sums != nullptr, energy = outputs.split != nullptr;
+  if (record && energy) {
+    run.template operator()<true, true>();
+  } else if (record) {
+    run.template operator()<true, false>();
+  } else if (energy) {
+    run.template operator()<false, true>();
+  } else {
+    run.template operator()<false, false>();
+  }
+}
+
+// The force split of the energy balance for the forces the particles hold, for a balance
+// started between steps: `particles` has the positions and velocities the forces were evaluated
+// with, `history` (run order) what that evaluation left. Pass 1 re-evaluates the normal parts
+// (on a copy of the history: nothing given changes), pass 4 splits the forces held.
+template <class Law>
+void measure_contact_force_split(const Law& law, const NeighborList& list,
+                                 const Particles& particles, const TangentialHistory& history,
+                                 PairScratch& scratch, ContactForceSplit& split) {
+  using namespace pair_loop_detail;
+  size_scratch<Law, false, true>(list, scratch);
+  TangentialHistory updated = history;
+  evaluate_pairs<Law, false, false, true>(law, list, particles, updated, scratch);
+  sum_contact_force_split<Law>(law.constants, list, scratch, particles, history, split);
 }
 
 }  // namespace orowan::kernel

@@ -108,13 +108,13 @@ void Simulation::step_once(bool record) {
     failure_ = Failure{step_, "non-finite position (NaN or inf)"};
     return;
   }
-  if (energy_meter_) energy_meter_->add_work_before_forces(particles_);
+  if (energy_meter_) energy_meter_->add_work_before_forces(energy_split_, particles_);
   const double half_skin = 0.5 * list_.skin;
   if (max_displacement_squared > half_skin * half_skin) rebuild_neighbor_list();
   if (failure_) return;
   if (energy_meter_) {
     compute_forces(/*update_history=*/true, record);
-    energy_meter_->add_work_after_forces(list_, particles_, frictional_ ? &run_history_ : nullptr);
+    energy_meter_->add_work_after_forces(energy_split_, particles_);
     apply_half_kick(particles_, kick);  // as pass 2 of pair_loop.hpp would have
   } else {
     compute_forces(/*update_history=*/true, record, &kick);
@@ -210,26 +210,12 @@ ContactConstants Simulation::contact_constants() const {
 }
 
 void Simulation::compute_forces(bool update_history, bool record, const HalfKick* kick) {
-  const ContactConstants constants = contact_constants();
-  if (frictional_) {
-    const HertzMindlinTsuji law{constants};
-    if (record) {
-      compute_pair_forces<HertzMindlinTsuji, true>(law, list_, particles_, run_history_,
-                                                   update_history, scratch_, &sums_, kick);
-    } else {
-      compute_pair_forces<HertzMindlinTsuji, false>(law, list_, particles_, run_history_,
-                                                    update_history, scratch_, nullptr, kick);
-    }
-  } else {
-    const HertzTsuji law{constants};
-    if (record) {
-      compute_pair_forces<HertzTsuji, true>(law, list_, particles_, run_history_, false, scratch_,
-                                            &sums_, kick);
-    } else {
-      compute_pair_forces<HertzTsuji, false>(law, list_, particles_, run_history_, false, scratch_,
-                                             nullptr, kick);
-    }
-  }
+  const PairLoopOutputs outputs{.sums = record ? &sums_ : nullptr,
+                                .kick = kick,
+                                .split = energy_meter_ ? &energy_split_ : nullptr};
+  with_contact_law([&](const auto& law) {
+    compute_pair_forces(law, list_, particles_, run_history_, update_history, scratch_, outputs);
+  });
   if (frictional_) history_current_ = false;
   if (wall_.protocol == WallProtocol::relaxation) wall_mean_force_ = wall_.mean_force_x(particles_);
 }
@@ -249,9 +235,14 @@ void Simulation::enable_energy_balance(bool enabled) {
 void Simulation::start_energy_balance() {
   const double kinetic =
       mobile_kinetic_energy(particles_, 1.0 / inverse_mass_, 1.0 / inverse_inertia_);
-  const TangentialHistory* history = frictional_ ? &run_history_ : nullptr;
+  const auto measure = [&](const Particles& evaluated) {
+    with_contact_law([&](const auto& law) {
+      measure_contact_force_split(law, list_, evaluated, run_history_, scratch_, energy_split_);
+    });
+    energy_meter_->start(scene_.time_step, energy_split_, kinetic);
+  };
   if (step_ == 0) {
-    energy_meter_->start(contact_constants(), list_, particles_, history, kinetic);
+    measure(particles_);
     return;
   }
   Particles evaluated = particles_;
@@ -265,7 +256,7 @@ void Simulation::start_energy_balance() {
       evaluated.vx[i] = wall_velocity;
     }
   }
-  energy_meter_->start(contact_constants(), list_, evaluated, history, kinetic);
+  measure(evaluated);
 }
 
 EnergyBalance Simulation::energy_balance() const {

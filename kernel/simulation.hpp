@@ -12,6 +12,7 @@
 
 #include "box.hpp"
 #include "checkpoint.hpp"
+#include "contact_force_split.hpp"
 #include "dislocation_core.hpp"
 #include "energy_balance.hpp"
 #include "failure.hpp"
@@ -93,6 +94,16 @@ class Simulation {
   void rebuild_neighbor_list();
   void compute_forces(bool update_history, bool record, const HalfKick* kick = nullptr);
   ContactConstants contact_constants() const;
+  // Calls `action` with the contact law of the phase (frictional or frictionless).
+  template <class Action>
+  void with_contact_law(Action&& action) const {
+    const ContactConstants constants = contact_constants();
+    if (frictional_) {
+      action(HertzMindlinTsuji{constants});
+    } else {
+      action(HertzTsuji{constants});
+    }
+  }
   void start_energy_balance();
   void finish_observables();
   void sample_core();
@@ -124,6 +135,7 @@ class Simulation {
   std::optional<Failure> failure_;
   HealthLimits health_limits_;
   std::optional<EnergyBalanceMeter> energy_meter_;  // set while the energy balance is on
+  ContactForceSplit energy_split_;                  // of the last evaluation, while it is on
   DislocationFinder dislocation_finder_;
   CoreTracker core_tracker_;
   CoreSample core_;                   // the latest sample of the core

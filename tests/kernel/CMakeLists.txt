@@ -3,6 +3,7 @@
 # law) and tolerance at its top.
 set(OROWAN_KERNEL_TESTS
   static_overlap_test
+  contact_law_test
   collision_test
   oblique_collision_test
   energy_conservation_test

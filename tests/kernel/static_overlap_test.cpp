@@ -88,9 +88,9 @@ struct TangentialCase {
   HertzMindlinTsuji law() const {
     return HertzMindlinTsuji{make_contact_constants(material, restitution, friction, time_step)};
   }
-  PairKinematics at_rest() const {
+  PairInput at_rest() const {
     const double r = material.diameter - overlap;
-    return PairKinematics{r * nx(), r * ny(), 0.0, 0.0, 0.0};
+    return PairInput{r * nx(), r * ny(), 0.0, 0.0, 0.0};
   }
   double normal_force() const { return normal_stiffness(material) * overlap * std::sqrt(overlap); }
   double spring() const { return tangential_stiffness(material) * std::sqrt(overlap); }
@@ -99,6 +99,17 @@ struct TangentialCase {
            std::sqrt(pair_mass(material) * normal_stiffness(material) * std::sqrt(overlap));
   }
 };
+
+// The law on one pair whose history (hx, hy) it reads and updates.
+PairOutput evaluate(const HertzMindlinTsuji& law, PairInput k, double& hx, double& hy,
+                    bool update_history) {
+  k.history_x = hx;
+  k.history_y = hy;
+  const PairOutput out = law.evaluate(k, update_history);
+  hx = out.history_x;
+  hy = out.history_y;
+  return out;
+}
 
 std::vector<TangentialCase> tangential_cases() {
   std::vector<TangentialCase> cases;
@@ -117,7 +128,7 @@ TEST(StaticOverlap, MindlinSpringOnGivenHistory) {
     // Tangential force 10% of F_n, well below mu_p F_n = 50%.
     const double s = 0.1 * c.normal_force() / c.spring();
     double hx = s * c.tx(), hy = s * c.ty();
-    const PairForce f = c.law().evaluate(c.at_rest(), hx, hy, /*update_history=*/false);
+    const PairOutput f = evaluate(c.law(), c.at_rest(), hx, hy, /*update_history=*/false);
     const double along_t = f.fx * c.tx() + f.fy * c.ty();
     const double along_n = f.fx * c.nx() + f.fy * c.ny();
     const double expected_t = -c.spring() * s;
@@ -140,11 +151,11 @@ TEST(StaticOverlap, HistoryIncrementAndTangentialDamping) {
   for (const TangentialCase& c : tangential_cases()) {
     const double expected_magnitude = 0.2 * c.normal_force();  // below mu_p F_n
     const double v_t = expected_magnitude / (c.spring() * c.time_step + c.damping());
-    PairKinematics k = c.at_rest();
+    PairInput k = c.at_rest();
     k.dvx = v_t * c.tx();
     k.dvy = v_t * c.ty();
     double hx = 0.0, hy = 0.0;
-    const PairForce f = c.law().evaluate(k, hx, hy, /*update_history=*/true);
+    const PairOutput f = evaluate(c.law(), k, hx, hy, /*update_history=*/true);
     EXPECT_NEAR((hx * c.tx() + hy * c.ty()) / (v_t * c.time_step), 1.0, relative_tolerance);
     EXPECT_NEAR((hx * c.nx() + hy * c.ny()) / (v_t * c.time_step), 0.0, relative_tolerance);
     const double along_t = f.fx * c.tx() + f.fy * c.ty();
@@ -158,10 +169,10 @@ TEST(StaticOverlap, SpinEntersTheTangentialVelocity) {
   for (const TangentialCase& c : tangential_cases()) {
     const double expected_magnitude = 0.2 * c.normal_force();
     const double v_t = expected_magnitude / (c.spring() * c.time_step + c.damping());
-    PairKinematics k = c.at_rest();
+    PairInput k = c.at_rest();
     k.spin_sum = -v_t / (0.5 * c.material.diameter);  // slip +v_t along t
     double hx = 0.0, hy = 0.0;
-    const PairForce f = c.law().evaluate(k, hx, hy, /*update_history=*/true);
+    const PairOutput f = evaluate(c.law(), k, hx, hy, /*update_history=*/true);
     EXPECT_NEAR((hx * c.tx() + hy * c.ty()) / (v_t * c.time_step), 1.0, relative_tolerance);
     EXPECT_NEAR((f.fx * c.tx() + f.fy * c.ty()) / -expected_magnitude, 1.0, relative_tolerance);
   }
@@ -175,7 +186,7 @@ TEST(StaticOverlap, HistoryFrameRotationKeepsMagnitude) {
     const double phi = 0.2;
     double hx = s * (std::cos(phi) * c.tx() + std::sin(phi) * c.nx());
     double hy = s * (std::cos(phi) * c.ty() + std::sin(phi) * c.ny());
-    const PairForce f = c.law().evaluate(c.at_rest(), hx, hy, /*update_history=*/true);
+    const PairOutput f = evaluate(c.law(), c.at_rest(), hx, hy, /*update_history=*/true);
     EXPECT_NEAR((hx * c.tx() + hy * c.ty()) / s, 1.0, relative_tolerance);
     EXPECT_NEAR((hx * c.nx() + hy * c.ny()) / s, 0.0, relative_tolerance);
     EXPECT_NEAR((f.fx * c.tx() + f.fy * c.ty()) / (-c.spring() * s), 1.0, relative_tolerance);
@@ -188,7 +199,7 @@ TEST(StaticOverlap, CoulombCapAndHistoryReset) {
   for (const TangentialCase& c : tangential_cases()) {
     const double s = 3.0 * c.friction * c.normal_force() / c.spring();
     double hx = s * c.tx(), hy = s * c.ty();
-    const PairForce f = c.law().evaluate(c.at_rest(), hx, hy, /*update_history=*/false);
+    const PairOutput f = evaluate(c.law(), c.at_rest(), hx, hy, /*update_history=*/false);
     const double capped = c.friction * c.normal_force();
     EXPECT_NEAR((f.fx * c.tx() + f.fy * c.ty()) / -capped, 1.0, relative_tolerance);
     EXPECT_NEAR((hx * c.tx() + hy * c.ty()) / (capped / c.spring()), 1.0, relative_tolerance);
