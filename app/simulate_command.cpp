@@ -32,6 +32,7 @@ struct SimulateOptions {
   double steady_fraction = 0.2;
   bool allow_unstable_time_step = false;
   bool energy_balance = false;
+  bool profile = false;
   std::string output = "simulate.h5";
 };
 
@@ -94,6 +95,19 @@ void print_energy_balance(const kernel::EnergyBalance& b) {
   }
 }
 
+// Time per phase of the step over both runs and its share of the total (kernel/phase_timers.hpp).
+void print_phase_times(const kernel::PhaseTimers& timers) {
+  const double total = timers.total();
+  fmt::print("time per phase of the step (relaxation and shear):\n");
+  fmt::print("  {:<16} {:>10} {:>7}\n", "phase", "time [s]", "share");
+  for (std::size_t k = 0; k < timers.seconds.size(); ++k) {
+    const double share = total > 0.0 ? 100.0 * timers.seconds[k] / total : 0.0;
+    fmt::print("  {:<16} {:>10.3f} {:>6.1f}%\n", kernel::step_phase_names[k], timers.seconds[k],
+               share);
+  }
+  fmt::print("  {:<16} {:>10.3f} {:>6.1f}%\n", "total", total, 100.0);
+}
+
 int simulate(const SimulateOptions& options) {
   kernel::validate(options.scene, options.allow_unstable_time_step);
   kernel::validate(options.shear);
@@ -102,6 +116,7 @@ int simulate(const SimulateOptions& options) {
   const auto clock_start = std::chrono::steady_clock::now();
 
   kernel::Simulation simulation(options.scene);
+  if (options.profile) simulation.enable_phase_timers(true);
   spdlog::info("relaxing ({}, {}), alpha {}, e {}: {} particles, {} steps",
                options.scene.shape.cells_x, options.scene.shape.rows, options.scene.shape.alpha,
                options.scene.restitution, simulation.particles().size(), options.relaxation_steps);
@@ -123,6 +138,7 @@ int simulate(const SimulateOptions& options) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
   write_output(options, simulation, series);
   if (options.energy_balance) print_energy_balance(simulation.energy_balance());
+  if (options.profile) print_phase_times(simulation.phase_timers());
   if (simulation.failure()) {
     spdlog::error("shear failed at step {}: {}", simulation.failure()->step,
                   simulation.failure()->reason);
@@ -199,6 +215,9 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
   command->add_flag("--energy-balance", options->energy_balance,
                     "measure the energy balance of the shear run (wall work, kinetic and elastic "
                     "energy changes, dissipation; costs extra time) and print it at the end");
+  command->add_flag("--profile", options->profile,
+                    "time the phases of the step (kick and drift, wall, neighbours, forces, "
+                    "energy balance, measure) and print the time and share of each at the end");
   command->add_option("--output,-o", options->output, "HDF5 file for the time series")
       ->capture_default_str();
   command->callback([options, &exit_code] {

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "bicrystal.hpp"
@@ -84,49 +83,81 @@ void Simulation::advance(long steps, long record_interval, const Recorder& recor
     // Outside recording steps only the core is sampled, on its own schedule (step count only,
     // so a resumed run samples the same steps).
     const long interval = core_sampling_interval();
-    if (!record && !failure_ && interval > 0 && step_ % interval == 0) sample_core();
+    if (!record && !failure_ && interval > 0 && step_ % interval == 0) {
+      timers_.time(StepPhase::measure, [&] { sample_core(); });
+    }
     if (record && !failure_ && recorder) recorder(observables_);
   }
 }
 
-// One velocity-Verlet step (LAMMPS fix nve/sphere order):
-//   - half kick and drift of the mobile particles (and half kick of the spins with friction)
-//   - the top wall follows its protocol
-//   - rebuild the neighbour list if anything moved more than half the skin
-//   - forces (plus virial and contact count on recording steps), then the second half kick
-//     (by the pair loop, see pair_loop.hpp)
-// With the energy balance on, its two half-step work integrals bracket the forces (after the
-// drift, and after the forces but before the final half kick, which is then applied here).
+// One velocity-Verlet step (LAMMPS fix nve/sphere order), one timed line per phase:
+//   - half kick and drift of the mobile particles (and half kick of the spins with friction);
+//   - the top wall follows its protocol; a non-finite position stops the run;
+//   - (energy balance on: the work of the last forces over the first half step);
+//   - rebuild the neighbour list if anything moved more than half the skin;
+//   - forces (plus virial and contact count on recording steps), the final half kick;
+//   - on recording steps: the observables, then the health check (health_check.hpp).
 void Simulation::step_once(bool record) {
-  const double dt = scene_.time_step;
-  const std::size_t end = particles_.mobile_end;
-  const HalfKick kick = half_kick_of(particles_, dt, inverse_mass_, inverse_inertia_, frictional_);
-  double max_displacement_squared = half_kick_and_drift(particles_, kick, dt, list_);
+  const HalfKick kick =
+      half_kick_of(particles_, scene_.time_step, inverse_mass_, inverse_inertia_, frictional_);
+  double moved = timers_.time(StepPhase::kick_and_drift, [&] { return kick_and_drift(kick); });
   ++step_;
-  max_displacement_squared = std::max(max_displacement_squared, move_top_wall());
-  if (!(max_displacement_squared < std::numeric_limits<double>::max())) {
-    failure_ = Failure{step_, "non-finite position (NaN or inf)"};
-    return;
+  moved = std::max(moved, timers_.time(StepPhase::wall, [&] { return move_top_wall(); }));
+  if (fails(check_positions(step_, moved))) return;
+  if (energy_meter_) {
+    timers_.time(StepPhase::energy_balance, [&] { add_energy_work_before_forces(); });
   }
-  if (energy_meter_) energy_meter_->add_work_before_forces(energy_split_, particles_);
+  timers_.time(StepPhase::neighbours, [&] { update_neighbor_list(moved); });
+  if (failure_) return;
+  timers_.time(StepPhase::forces, [&] { forces_and_final_kick(kick, record); });
+  if (record) timers_.time(StepPhase::measure, [&] { measure(); });
+}
+
+// Returns the largest squared displacement since the neighbour list was built [m^2].
+double Simulation::kick_and_drift(const HalfKick& kick) {
+  return half_kick_and_drift(particles_, kick, scene_.time_step, list_);
+}
+
+// Keeps `failure` (if any) as the run's failure; true if there is one.
+bool Simulation::fails(std::optional<Failure> failure) {
+  if (failure) failure_ = std::move(failure);
+  return failure_.has_value();
+}
+
+// The energy balance's work of the last forces over the first half step.
+void Simulation::add_energy_work_before_forces() {
+  energy_meter_->add_work_before_forces(energy_split_, particles_);
+}
+
+void Simulation::update_neighbor_list(double max_displacement_squared) {
   const double half_skin = 0.5 * list_.skin;
   if (max_displacement_squared > half_skin * half_skin) rebuild_neighbor_list();
-  if (failure_) return;
+}
+
+// The forces at the new positions, then velocity Verlet's final half kick: fused into the pair
+// loop (pass 2 of pair_loop.hpp), unless the energy balance must first read the half-step
+// velocities. In relaxation the top wall then gets its own half kick from its mean force.
+void Simulation::forces_and_final_kick(const HalfKick& kick, bool record) {
   if (energy_meter_) {
     compute_forces(/*update_history=*/true, record);
-    energy_meter_->add_work_after_forces(energy_split_, particles_);
-    apply_half_kick(particles_, kick);  // as pass 2 of pair_loop.hpp would have
+    timers_.time(StepPhase::energy_balance,
+                 [&] { energy_meter_->add_work_after_forces(energy_split_, particles_); });
+    apply_half_kick(particles_, kick);
   } else {
     compute_forces(/*update_history=*/true, record, &kick);
   }
   if (wall_.protocol == WallProtocol::relaxation) {
-    wall_.velocity += 0.5 * dt * inverse_mass_ * wall_mean_force_;
-    for (std::size_t i = end; i < particles_.size(); ++i) particles_.vx[i] = wall_.velocity;
+    wall_.velocity += 0.5 * scene_.time_step * inverse_mass_ * wall_mean_force_;
+    for (std::size_t i = particles_.mobile_end; i < particles_.size(); ++i) {
+      particles_.vx[i] = wall_.velocity;
+    }
   }
-  if (record) {
-    finish_observables();
-    check_health_at_record();
-  }
+}
+
+// The observables of a recording step and the health check on them.
+void Simulation::measure() {
+  finish_observables();
+  fails(check_observables(observables_, health_limits_, scene_.material.diameter));
 }
 
 // Moves the top wall row by its protocol; returns its largest squared displacement since the
@@ -172,14 +203,7 @@ void Simulation::rebuild_neighbor_list() {
       wall_.image_shift[i - particles_.mobile_end] += shift;
     }
   }
-  for (std::size_t i = particles_.mobile_begin; i < particles_.mobile_end; ++i) {
-    const double y = particles_.y[i];
-    if (y < -scene_.material.diameter || y > box_.height + scene_.material.diameter) {
-      failure_ = Failure{step_, fmt::format("particle {} escaped the walls (y = {:.3g} d)", i,
-                                            y / scene_.material.diameter)};
-      return;
-    }
-  }
+  if (fails(check_escape(step_, particles_, box_.height, scene_.material.diameter))) return;
   if (frictional_) {
     // The list the history is aligned with becomes previous_list_; the new list is built in the
     // buffers of the one before (no allocation, no copy). The history is carried over in list
@@ -331,21 +355,6 @@ void Simulation::sample_core() {
   count_contacts(contact_scratch_);
   core_ = dislocation_finder_.find(particles_, box_, list_, contact_scratch_);
   if (core_.core_size > 0) core_tracker_.follow(core_.core_x, box_.length);
-}
-
-void Simulation::check_health_at_record() {
-  const Observables& o = observables_;
-  const double d = scene_.material.diameter;
-  if (!std::isfinite(o.kinetic_energy) || !std::isfinite(o.sigma_yy) ||
-      !std::isfinite(o.sigma_xy)) {
-    failure_ = Failure{step_, "non-finite state (NaN or inf in energy or stress)"};
-  } else if (o.max_overlap > health_limits_.max_overlap_fraction * d) {
-    failure_ = Failure{step_, fmt::format("overlap {:.3g} d exceeds the physical bound {:.3g} d",
-                                          o.max_overlap / d, health_limits_.max_overlap_fraction)};
-  } else if (o.coordination < health_limits_.min_coordination) {
-    failure_ = Failure{step_, fmt::format("contact network lost (Z = {:.3g} < {:.3g})",
-                                          o.coordination, health_limits_.min_coordination)};
-  }
 }
 
 std::vector<int> Simulation::contact_numbers() const {

@@ -16,12 +16,14 @@
 #include "dislocation_core.hpp"
 #include "energy_balance.hpp"
 #include "failure.hpp"
+#include "health_check.hpp"
 #include "hertz_mindlin_tsuji.hpp"
 #include "hertz_tsuji.hpp"
 #include "neighbor_list.hpp"
 #include "observables.hpp"
 #include "pair_loop.hpp"
 #include "particles.hpp"
+#include "phase_timers.hpp"
 #include "scene.hpp"
 #include "tangential_history.hpp"
 #include "top_wall.hpp"
@@ -53,6 +55,10 @@ class Simulation {
   bool energy_balance_enabled() const { return energy_meter_.has_value(); }
   // The terms since the balance was (re)started; throws std::logic_error if it is off.
   EnergyBalance energy_balance() const;
+  // Times the phases of every step from now on (phase_timers.hpp), or stops; enabling resets
+  // the times. Off, it costs nothing measurable.
+  void enable_phase_timers(bool enabled) { timers_ = PhaseTimers{.enabled = enabled}; }
+  const PhaseTimers& phase_timers() const { return timers_; }
 
   // Advances `steps` steps; every step whose phase step count is a multiple of
   // `record_interval` (> 0) is a recording step and is handed to `recorder`. Stops early if
@@ -90,8 +96,14 @@ class Simulation {
  private:
   void start(WallProtocol protocol, double friction, double shear_rate);
   void step_once(bool record);
+  double kick_and_drift(const HalfKick& kick);
   double move_top_wall();
+  bool fails(std::optional<Failure> failure);
+  void add_energy_work_before_forces();
+  void update_neighbor_list(double max_displacement_squared);
   void rebuild_neighbor_list();
+  void forces_and_final_kick(const HalfKick& kick, bool record);
+  void measure();
   void compute_forces(bool update_history, bool record, const HalfKick* kick = nullptr);
   ContactConstants contact_constants() const;
   // Calls `action` with the contact law of the phase (frictional or frictionless).
@@ -108,7 +120,6 @@ class Simulation {
   void finish_observables();
   void sample_core();
   void count_contacts(std::vector<int>& count) const;
-  void check_health_at_record();
 
   Scene scene_;
   Box box_;
@@ -140,6 +151,7 @@ class Simulation {
   CoreTracker core_tracker_;
   CoreSample core_;                   // the latest sample of the core
   std::vector<int> contact_scratch_;  // contact numbers of the latest core sample
+  PhaseTimers timers_;
 };
 
 }  // namespace orowan::kernel

@@ -14,7 +14,8 @@ set(OROWAN_KERNEL_TESTS
   fast_path_test
   checkpoint_restore_test
   spin_stability_test
-  dislocation_core_test)
+  dislocation_core_test
+  phase_timers_test)
 
 foreach(test_name IN LISTS OROWAN_KERNEL_TESTS)
   add_executable(${test_name} ${test_name}.cpp)
