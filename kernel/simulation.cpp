@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "bicrystal.hpp"
+#include "checkpoint_format.hpp"
 #include "velocity_verlet.hpp"
 
 namespace orowan::kernel {
@@ -380,38 +381,43 @@ void Simulation::count_contacts(std::vector<int>& count) const {
 Checkpoint Simulation::checkpoint() const {
   Checkpoint c;
   const Particles& p = particles_;
-  c.reals = {
-      {"x", p.x},
-      {"y", p.y},
-      {"vx", p.vx},
-      {"vy", p.vy},
-      {"omega", p.omega},
-      {"fx", p.fx},
-      {"fy", p.fy},
-      {"torque", p.torque},
-      {"list_shift_x", list_.shift_x},
-      {"list_virial_weight", list_.virial_weight},
-      {"list_x_at_build", list_.x_at_build},
-      {"list_y_at_build", list_.y_at_build},
-      {"history_x", tangential_history().x},
-      {"history_y", tangential_history().y},
-      {"wall_start_x", wall_.start_x},
-      {"wall_image_shift", wall_.image_shift},
-      {"scalars", {wall_.velocity, wall_.displacement, wall_mean_force_, shear_rate_, friction_}},
-      {"core_tracker",
-       {core_tracker_.has_previous ? 1.0 : 0.0, core_tracker_.previous_wrapped_x,
-        core_tracker_.unwrapped_x}}};
+  c.reals = {{"x", p.x},
+             {"y", p.y},
+             {"vx", p.vx},
+             {"vy", p.vy},
+             {"omega", p.omega},
+             {"fx", p.fx},
+             {"fy", p.fy},
+             {"torque", p.torque},
+             {"list_shift_x", list_.shift_x},
+             {"list_virial_weight", list_.virial_weight},
+             {"list_x_at_build", list_.x_at_build},
+             {"list_y_at_build", list_.y_at_build},
+             {"history_x", tangential_history().x},
+             {"history_y", tangential_history().y},
+             {"wall_start_x", wall_.start_x},
+             {"wall_image_shift", wall_.image_shift},
+             {"wall_velocity", {wall_.velocity}},
+             {"wall_displacement", {wall_.displacement}},
+             {"wall_mean_force", {wall_mean_force_}},
+             {"shear_rate", {shear_rate_}},
+             {"friction", {friction_}},
+             {"core_previous_wrapped_x", {core_tracker_.previous_wrapped_x}},
+             {"core_unwrapped_x", {core_tracker_.unwrapped_x}}};
   const auto to64 = [](const std::vector<std::int32_t>& v) {
     return std::vector<std::int64_t>(v.begin(), v.end());
   };
-  c.integers = {
-      {"list_first", to64(list_.first)},
-      {"list_second", to64(list_.second)},
-      {"list_group_begin", to64(list_.group_begin)},
-      {"state",
-       {step_, static_cast<std::int64_t>(wall_.protocol), frictional_ ? 1 : 0,
-        static_cast<std::int64_t>(neighbor_builds_), static_cast<std::int64_t>(p.mobile_begin),
-        static_cast<std::int64_t>(p.mobile_end)}}};
+  c.integers = {{"format", {checkpoint_format}},
+                {"list_first", to64(list_.first)},
+                {"list_second", to64(list_.second)},
+                {"list_group_begin", to64(list_.group_begin)},
+                {"step", {step_}},
+                {"wall_protocol", {static_cast<std::int64_t>(wall_.protocol)}},
+                {"frictional", {frictional_ ? 1 : 0}},
+                {"neighbor_builds", {static_cast<std::int64_t>(neighbor_builds_)}},
+                {"mobile_begin", {static_cast<std::int64_t>(p.mobile_begin)}},
+                {"mobile_end", {static_cast<std::int64_t>(p.mobile_end)}},
+                {"core_has_previous", {core_tracker_.has_previous ? 1 : 0}}};
   return c;
 }
 
@@ -428,6 +434,19 @@ void Simulation::restore(const Checkpoint& c) {
       throw std::invalid_argument(fmt::format("checkpoint lacks '{}'", name));
     }
     return it->second;
+  };
+  const std::int64_t format = c.integers.contains("format") ? integer("format").at(0) : 1;
+  if (format < 1 || format > checkpoint_format) {
+    throw std::invalid_argument(fmt::format(
+        "checkpoint format {} is not one this build reads (1 to {})", format, checkpoint_format));
+  }
+  // A scalar: its own entry (format 2) or element `index` of a positional array (format 1,
+  // checkpoint_format.hpp).
+  const auto real_scalar = [&](const char* name, const char* array, std::size_t index) {
+    return format >= 2 ? real(name).at(0) : real(array).at(index);
+  };
+  const auto integer_scalar = [&](const char* name, std::size_t index) {
+    return format >= 2 ? integer(name).at(0) : integer("state").at(index);
   };
   const auto to32 = [](const std::vector<std::int64_t>& v) {
     return std::vector<std::int32_t>(v.begin(), v.end());
@@ -455,23 +474,22 @@ void Simulation::restore(const Checkpoint& c) {
   history_current_ = true;
   wall_.start_x = real("wall_start_x");
   wall_.image_shift = real("wall_image_shift");
-  const std::vector<double>& scalars = real("scalars");
-  wall_.velocity = scalars.at(0);
-  wall_.displacement = scalars.at(1);
-  wall_mean_force_ = scalars.at(2);
-  shear_rate_ = scalars.at(3);
-  friction_ = scalars.at(4);
-  const std::vector<double>& tracker = real("core_tracker");
-  core_tracker_ = CoreTracker{.has_previous = tracker.at(0) != 0.0,
-                              .previous_wrapped_x = tracker.at(1),
-                              .unwrapped_x = tracker.at(2)};
-  const std::vector<std::int64_t>& state = integer("state");
-  step_ = state.at(0);
-  wall_.protocol = static_cast<WallProtocol>(state.at(1));
-  frictional_ = state.at(2) != 0;
-  neighbor_builds_ = static_cast<std::size_t>(state.at(3));
-  p.mobile_begin = static_cast<std::size_t>(state.at(4));
-  p.mobile_end = static_cast<std::size_t>(state.at(5));
+  wall_.velocity = real_scalar("wall_velocity", "scalars", 0);
+  wall_.displacement = real_scalar("wall_displacement", "scalars", 1);
+  wall_mean_force_ = real_scalar("wall_mean_force", "scalars", 2);
+  shear_rate_ = real_scalar("shear_rate", "scalars", 3);
+  friction_ = real_scalar("friction", "scalars", 4);
+  core_tracker_ =
+      CoreTracker{.has_previous = format >= 2 ? integer("core_has_previous").at(0) != 0
+                                              : real("core_tracker").at(0) != 0.0,
+                  .previous_wrapped_x = real_scalar("core_previous_wrapped_x", "core_tracker", 1),
+                  .unwrapped_x = real_scalar("core_unwrapped_x", "core_tracker", 2)};
+  step_ = integer_scalar("step", 0);
+  wall_.protocol = static_cast<WallProtocol>(integer_scalar("wall_protocol", 1));
+  frictional_ = integer_scalar("frictional", 2) != 0;
+  neighbor_builds_ = static_cast<std::size_t>(integer_scalar("neighbor_builds", 3));
+  p.mobile_begin = static_cast<std::size_t>(integer_scalar("mobile_begin", 4));
+  p.mobile_end = static_cast<std::size_t>(integer_scalar("mobile_end", 5));
   failure_.reset();
   if (energy_meter_) start_energy_balance();
 }

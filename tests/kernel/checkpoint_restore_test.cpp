@@ -5,12 +5,16 @@
 // same B steps. Every position, velocity, spin, history entry and recorded observable must be
 // equal (EXPECT_EQ on doubles: the same operations on the same numbers). A is chosen off a
 // neighbour-rebuild step and B crosses several rebuilds (history carry-over). The relaxation
-// phase (top wall driven by its mean force) is checked the same way.
+// phase (top wall driven by its mean force) is checked the same way. A checkpoint of format 1
+// (the scalars in positional arrays, kernel/checkpoint_format.hpp) restores to the same
+// continuation, and a format newer than the build is refused.
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
 #include <vector>
 
+#include "kernel/checkpoint_format.hpp"
 #include "kernel/simulation.hpp"
 #include "small_relaxed_crystal.hpp"
 
@@ -82,6 +86,55 @@ TEST(CheckpointRestore, FrictionalShearContinuesBitForBit) {
   const std::vector<Observables> resumed = run(restored, 2000);
   expect_same_state(original, restored);
   expect_same_records(continued, resumed);
+}
+
+// The same state in format 1: the named scalars gathered into the positional arrays.
+Checkpoint as_format_1(Checkpoint c) {
+  const auto take_real = [&](const char* name) {
+    const double value = c.reals.at(name).at(0);
+    c.reals.erase(name);
+    return value;
+  };
+  const auto take_integer = [&](const char* name) {
+    const std::int64_t value = c.integers.at(name).at(0);
+    c.integers.erase(name);
+    return value;
+  };
+  c.integers.erase("format");
+  c.reals["scalars"] = {take_real("wall_velocity"), take_real("wall_displacement"),
+                        take_real("wall_mean_force"), take_real("shear_rate"),
+                        take_real("friction")};
+  const double has_previous = take_integer("core_has_previous") != 0 ? 1.0 : 0.0;
+  c.reals["core_tracker"] = {has_previous, take_real("core_previous_wrapped_x"),
+                             take_real("core_unwrapped_x")};
+  c.integers["state"] = {take_integer("step"),         take_integer("wall_protocol"),
+                         take_integer("frictional"),   take_integer("neighbor_builds"),
+                         take_integer("mobile_begin"), take_integer("mobile_end")};
+  return c;
+}
+
+TEST(CheckpointRestore, FormatOneCheckpointContinuesBitForBit) {
+  Simulation original = small_relaxed_crystal();
+  original.start_shear({/*shear_rate=*/5.0, /*friction=*/0.1});
+  original.advance(1237);
+  const Checkpoint checkpoint = original.checkpoint();
+  EXPECT_EQ(checkpoint.integers.at("format"), std::vector<std::int64_t>{checkpoint_format});
+  const std::vector<Observables> continued = run(original, 1000);
+
+  Simulation restored(small_crystal_scene());
+  restored.restore(as_format_1(checkpoint));
+  const std::vector<Observables> resumed = run(restored, 1000);
+  expect_same_state(original, restored);
+  expect_same_records(continued, resumed);
+}
+
+TEST(CheckpointRestore, NewerFormatIsRefused) {
+  Simulation simulation(small_crystal_scene());
+  simulation.start_relaxation();
+  Checkpoint checkpoint = simulation.checkpoint();
+  checkpoint.integers["format"] = {checkpoint_format + 1};
+  Simulation restored(small_crystal_scene());
+  EXPECT_THROW(restored.restore(checkpoint), std::invalid_argument);
 }
 
 TEST(CheckpointRestore, RelaxationContinuesBitForBit) {
