@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "bicrystal.hpp"
+#include "checkpoint_format.hpp"
 #include "velocity_verlet.hpp"
 
 namespace orowan::kernel {
@@ -84,49 +84,81 @@ void Simulation::advance(long steps, long record_interval, const Recorder& recor
     // Outside recording steps only the core is sampled, on its own schedule (step count only,
     // so a resumed run samples the same steps).
     const long interval = core_sampling_interval();
-    if (!record && !failure_ && interval > 0 && step_ % interval == 0) sample_core();
+    if (!record && !failure_ && interval > 0 && step_ % interval == 0) {
+      timers_.time(StepPhase::measure, [&] { sample_core(); });
+    }
     if (record && !failure_ && recorder) recorder(observables_);
   }
 }
 
-// One velocity-Verlet step (LAMMPS fix nve/sphere order):
-//   - half kick and drift of the mobile particles (and half kick of the spins with friction)
-//   - the top wall follows its protocol
-//   - rebuild the neighbour list if anything moved more than half the skin
-//   - forces (plus virial and contact count on recording steps), then the second half kick
-//     (by the pair loop, see pair_loop.hpp)
-// With the energy balance on, its two half-step work integrals bracket the forces (after the
-// drift, and after the forces but before the final half kick, which is then applied here).
+// One velocity-Verlet step (LAMMPS fix nve/sphere order), one timed line per phase:
+//   - half kick and drift of the mobile particles (and half kick of the spins with friction);
+//   - the top wall follows its protocol; a non-finite position stops the run;
+//   - (energy balance on: the work of the last forces over the first half step);
+//   - rebuild the neighbour list if anything moved more than half the skin;
+//   - forces (plus virial and contact count on recording steps), the final half kick;
+//   - on recording steps: the observables, then the health check (health_check.hpp).
 void Simulation::step_once(bool record) {
-  const double dt = scene_.time_step;
-  const std::size_t end = particles_.mobile_end;
-  const HalfKick kick = half_kick_of(particles_, dt, inverse_mass_, inverse_inertia_, frictional_);
-  double max_displacement_squared = half_kick_and_drift(particles_, kick, dt, list_);
+  const HalfKick kick =
+      half_kick_of(particles_, scene_.time_step, inverse_mass_, inverse_inertia_, frictional_);
+  double moved = timers_.time(StepPhase::kick_and_drift, [&] { return kick_and_drift(kick); });
   ++step_;
-  max_displacement_squared = std::max(max_displacement_squared, move_top_wall());
-  if (!(max_displacement_squared < std::numeric_limits<double>::max())) {
-    failure_ = Failure{step_, "non-finite position (NaN or inf)"};
-    return;
+  moved = std::max(moved, timers_.time(StepPhase::wall, [&] { return move_top_wall(); }));
+  if (fails(check_positions(step_, moved))) return;
+  if (energy_meter_) {
+    timers_.time(StepPhase::energy_balance, [&] { add_energy_work_before_forces(); });
   }
-  if (energy_meter_) energy_meter_->add_work_before_forces(particles_);
+  timers_.time(StepPhase::neighbours, [&] { update_neighbor_list(moved); });
+  if (failure_) return;
+  timers_.time(StepPhase::forces, [&] { forces_and_final_kick(kick, record); });
+  if (record) timers_.time(StepPhase::measure, [&] { measure(); });
+}
+
+// Returns the largest squared displacement since the neighbour list was built [m^2].
+double Simulation::kick_and_drift(const HalfKick& kick) {
+  return half_kick_and_drift(particles_, kick, scene_.time_step, list_);
+}
+
+// Keeps `failure` (if any) as the run's failure; true if there is one.
+bool Simulation::fails(std::optional<Failure> failure) {
+  if (failure) failure_ = std::move(failure);
+  return failure_.has_value();
+}
+
+// The energy balance's work of the last forces over the first half step.
+void Simulation::add_energy_work_before_forces() {
+  energy_meter_->add_work_before_forces(energy_split_, particles_);
+}
+
+void Simulation::update_neighbor_list(double max_displacement_squared) {
   const double half_skin = 0.5 * list_.skin;
   if (max_displacement_squared > half_skin * half_skin) rebuild_neighbor_list();
-  if (failure_) return;
+}
+
+// The forces at the new positions, then velocity Verlet's final half kick: fused into the pair
+// loop (pass 2 of pair_loop.hpp), unless the energy balance must first read the half-step
+// velocities. In relaxation the top wall then gets its own half kick from its mean force.
+void Simulation::forces_and_final_kick(const HalfKick& kick, bool record) {
   if (energy_meter_) {
     compute_forces(/*update_history=*/true, record);
-    energy_meter_->add_work_after_forces(list_, particles_, frictional_ ? &run_history_ : nullptr);
-    apply_half_kick(particles_, kick);  // as pass 2 of pair_loop.hpp would have
+    timers_.time(StepPhase::energy_balance,
+                 [&] { energy_meter_->add_work_after_forces(energy_split_, particles_); });
+    apply_half_kick(particles_, kick);
   } else {
     compute_forces(/*update_history=*/true, record, &kick);
   }
   if (wall_.protocol == WallProtocol::relaxation) {
-    wall_.velocity += 0.5 * dt * inverse_mass_ * wall_mean_force_;
-    for (std::size_t i = end; i < particles_.size(); ++i) particles_.vx[i] = wall_.velocity;
+    wall_.velocity += 0.5 * scene_.time_step * inverse_mass_ * wall_mean_force_;
+    for (std::size_t i = particles_.mobile_end; i < particles_.size(); ++i) {
+      particles_.vx[i] = wall_.velocity;
+    }
   }
-  if (record) {
-    finish_observables();
-    check_health_at_record();
-  }
+}
+
+// The observables of a recording step and the health check on them.
+void Simulation::measure() {
+  finish_observables();
+  fails(check_observables(observables_, health_limits_, scene_.material.diameter));
 }
 
 // Moves the top wall row by its protocol; returns its largest squared displacement since the
@@ -172,14 +204,7 @@ void Simulation::rebuild_neighbor_list() {
       wall_.image_shift[i - particles_.mobile_end] += shift;
     }
   }
-  for (std::size_t i = particles_.mobile_begin; i < particles_.mobile_end; ++i) {
-    const double y = particles_.y[i];
-    if (y < -scene_.material.diameter || y > box_.height + scene_.material.diameter) {
-      failure_ = Failure{step_, fmt::format("particle {} escaped the walls (y = {:.3g} d)", i,
-                                            y / scene_.material.diameter)};
-      return;
-    }
-  }
+  if (fails(check_escape(step_, particles_, box_.height, scene_.material.diameter))) return;
   if (frictional_) {
     // The list the history is aligned with becomes previous_list_; the new list is built in the
     // buffers of the one before (no allocation, no copy). The history is carried over in list
@@ -210,26 +235,12 @@ ContactConstants Simulation::contact_constants() const {
 }
 
 void Simulation::compute_forces(bool update_history, bool record, const HalfKick* kick) {
-  const ContactConstants constants = contact_constants();
-  if (frictional_) {
-    const HertzMindlinTsuji law{constants};
-    if (record) {
-      compute_pair_forces<HertzMindlinTsuji, true>(law, list_, particles_, run_history_,
-                                                   update_history, scratch_, &sums_, kick);
-    } else {
-      compute_pair_forces<HertzMindlinTsuji, false>(law, list_, particles_, run_history_,
-                                                    update_history, scratch_, nullptr, kick);
-    }
-  } else {
-    const HertzTsuji law{constants};
-    if (record) {
-      compute_pair_forces<HertzTsuji, true>(law, list_, particles_, run_history_, false, scratch_,
-                                            &sums_, kick);
-    } else {
-      compute_pair_forces<HertzTsuji, false>(law, list_, particles_, run_history_, false, scratch_,
-                                             nullptr, kick);
-    }
-  }
+  const PairLoopOutputs outputs{.sums = record ? &sums_ : nullptr,
+                                .kick = kick,
+                                .split = energy_meter_ ? &energy_split_ : nullptr};
+  with_contact_law([&](const auto& law) {
+    compute_pair_forces(law, list_, particles_, run_history_, update_history, scratch_, outputs);
+  });
   if (frictional_) history_current_ = false;
   if (wall_.protocol == WallProtocol::relaxation) wall_mean_force_ = wall_.mean_force_x(particles_);
 }
@@ -249,9 +260,14 @@ void Simulation::enable_energy_balance(bool enabled) {
 void Simulation::start_energy_balance() {
   const double kinetic =
       mobile_kinetic_energy(particles_, 1.0 / inverse_mass_, 1.0 / inverse_inertia_);
-  const TangentialHistory* history = frictional_ ? &run_history_ : nullptr;
+  const auto measure = [&](const Particles& evaluated) {
+    with_contact_law([&](const auto& law) {
+      measure_contact_force_split(law, list_, evaluated, run_history_, scratch_, energy_split_);
+    });
+    energy_meter_->start(scene_.time_step, energy_split_, kinetic);
+  };
   if (step_ == 0) {
-    energy_meter_->start(contact_constants(), list_, particles_, history, kinetic);
+    measure(particles_);
     return;
   }
   Particles evaluated = particles_;
@@ -265,7 +281,7 @@ void Simulation::start_energy_balance() {
       evaluated.vx[i] = wall_velocity;
     }
   }
-  energy_meter_->start(contact_constants(), list_, evaluated, history, kinetic);
+  measure(evaluated);
 }
 
 EnergyBalance Simulation::energy_balance() const {
@@ -342,21 +358,6 @@ void Simulation::sample_core() {
   if (core_.core_size > 0) core_tracker_.follow(core_.core_x, box_.length);
 }
 
-void Simulation::check_health_at_record() {
-  const Observables& o = observables_;
-  const double d = scene_.material.diameter;
-  if (!std::isfinite(o.kinetic_energy) || !std::isfinite(o.sigma_yy) ||
-      !std::isfinite(o.sigma_xy)) {
-    failure_ = Failure{step_, "non-finite state (NaN or inf in energy or stress)"};
-  } else if (o.max_overlap > health_limits_.max_overlap_fraction * d) {
-    failure_ = Failure{step_, fmt::format("overlap {:.3g} d exceeds the physical bound {:.3g} d",
-                                          o.max_overlap / d, health_limits_.max_overlap_fraction)};
-  } else if (o.coordination < health_limits_.min_coordination) {
-    failure_ = Failure{step_, fmt::format("contact network lost (Z = {:.3g} < {:.3g})",
-                                          o.coordination, health_limits_.min_coordination)};
-  }
-}
-
 std::vector<int> Simulation::contact_numbers() const {
   std::vector<int> count;
   count_contacts(count);
@@ -380,38 +381,43 @@ void Simulation::count_contacts(std::vector<int>& count) const {
 Checkpoint Simulation::checkpoint() const {
   Checkpoint c;
   const Particles& p = particles_;
-  c.reals = {
-      {"x", p.x},
-      {"y", p.y},
-      {"vx", p.vx},
-      {"vy", p.vy},
-      {"omega", p.omega},
-      {"fx", p.fx},
-      {"fy", p.fy},
-      {"torque", p.torque},
-      {"list_shift_x", list_.shift_x},
-      {"list_virial_weight", list_.virial_weight},
-      {"list_x_at_build", list_.x_at_build},
-      {"list_y_at_build", list_.y_at_build},
-      {"history_x", tangential_history().x},
-      {"history_y", tangential_history().y},
-      {"wall_start_x", wall_.start_x},
-      {"wall_image_shift", wall_.image_shift},
-      {"scalars", {wall_.velocity, wall_.displacement, wall_mean_force_, shear_rate_, friction_}},
-      {"core_tracker",
-       {core_tracker_.has_previous ? 1.0 : 0.0, core_tracker_.previous_wrapped_x,
-        core_tracker_.unwrapped_x}}};
+  c.reals = {{"x", p.x},
+             {"y", p.y},
+             {"vx", p.vx},
+             {"vy", p.vy},
+             {"omega", p.omega},
+             {"fx", p.fx},
+             {"fy", p.fy},
+             {"torque", p.torque},
+             {"list_shift_x", list_.shift_x},
+             {"list_virial_weight", list_.virial_weight},
+             {"list_x_at_build", list_.x_at_build},
+             {"list_y_at_build", list_.y_at_build},
+             {"history_x", tangential_history().x},
+             {"history_y", tangential_history().y},
+             {"wall_start_x", wall_.start_x},
+             {"wall_image_shift", wall_.image_shift},
+             {"wall_velocity", {wall_.velocity}},
+             {"wall_displacement", {wall_.displacement}},
+             {"wall_mean_force", {wall_mean_force_}},
+             {"shear_rate", {shear_rate_}},
+             {"friction", {friction_}},
+             {"core_previous_wrapped_x", {core_tracker_.previous_wrapped_x}},
+             {"core_unwrapped_x", {core_tracker_.unwrapped_x}}};
   const auto to64 = [](const std::vector<std::int32_t>& v) {
     return std::vector<std::int64_t>(v.begin(), v.end());
   };
-  c.integers = {
-      {"list_first", to64(list_.first)},
-      {"list_second", to64(list_.second)},
-      {"list_group_begin", to64(list_.group_begin)},
-      {"state",
-       {step_, static_cast<std::int64_t>(wall_.protocol), frictional_ ? 1 : 0,
-        static_cast<std::int64_t>(neighbor_builds_), static_cast<std::int64_t>(p.mobile_begin),
-        static_cast<std::int64_t>(p.mobile_end)}}};
+  c.integers = {{"format", {checkpoint_format}},
+                {"list_first", to64(list_.first)},
+                {"list_second", to64(list_.second)},
+                {"list_group_begin", to64(list_.group_begin)},
+                {"step", {step_}},
+                {"wall_protocol", {static_cast<std::int64_t>(wall_.protocol)}},
+                {"frictional", {frictional_ ? 1 : 0}},
+                {"neighbor_builds", {static_cast<std::int64_t>(neighbor_builds_)}},
+                {"mobile_begin", {static_cast<std::int64_t>(p.mobile_begin)}},
+                {"mobile_end", {static_cast<std::int64_t>(p.mobile_end)}},
+                {"core_has_previous", {core_tracker_.has_previous ? 1 : 0}}};
   return c;
 }
 
@@ -428,6 +434,19 @@ void Simulation::restore(const Checkpoint& c) {
       throw std::invalid_argument(fmt::format("checkpoint lacks '{}'", name));
     }
     return it->second;
+  };
+  const std::int64_t format = c.integers.contains("format") ? integer("format").at(0) : 1;
+  if (format < 1 || format > checkpoint_format) {
+    throw std::invalid_argument(fmt::format(
+        "checkpoint format {} is not one this build reads (1 to {})", format, checkpoint_format));
+  }
+  // A scalar: its own entry (format 2) or element `index` of a positional array (format 1,
+  // checkpoint_format.hpp).
+  const auto real_scalar = [&](const char* name, const char* array, std::size_t index) {
+    return format >= 2 ? real(name).at(0) : real(array).at(index);
+  };
+  const auto integer_scalar = [&](const char* name, std::size_t index) {
+    return format >= 2 ? integer(name).at(0) : integer("state").at(index);
   };
   const auto to32 = [](const std::vector<std::int64_t>& v) {
     return std::vector<std::int32_t>(v.begin(), v.end());
@@ -455,23 +474,22 @@ void Simulation::restore(const Checkpoint& c) {
   history_current_ = true;
   wall_.start_x = real("wall_start_x");
   wall_.image_shift = real("wall_image_shift");
-  const std::vector<double>& scalars = real("scalars");
-  wall_.velocity = scalars.at(0);
-  wall_.displacement = scalars.at(1);
-  wall_mean_force_ = scalars.at(2);
-  shear_rate_ = scalars.at(3);
-  friction_ = scalars.at(4);
-  const std::vector<double>& tracker = real("core_tracker");
-  core_tracker_ = CoreTracker{.has_previous = tracker.at(0) != 0.0,
-                              .previous_wrapped_x = tracker.at(1),
-                              .unwrapped_x = tracker.at(2)};
-  const std::vector<std::int64_t>& state = integer("state");
-  step_ = state.at(0);
-  wall_.protocol = static_cast<WallProtocol>(state.at(1));
-  frictional_ = state.at(2) != 0;
-  neighbor_builds_ = static_cast<std::size_t>(state.at(3));
-  p.mobile_begin = static_cast<std::size_t>(state.at(4));
-  p.mobile_end = static_cast<std::size_t>(state.at(5));
+  wall_.velocity = real_scalar("wall_velocity", "scalars", 0);
+  wall_.displacement = real_scalar("wall_displacement", "scalars", 1);
+  wall_mean_force_ = real_scalar("wall_mean_force", "scalars", 2);
+  shear_rate_ = real_scalar("shear_rate", "scalars", 3);
+  friction_ = real_scalar("friction", "scalars", 4);
+  core_tracker_ =
+      CoreTracker{.has_previous = format >= 2 ? integer("core_has_previous").at(0) != 0
+                                              : real("core_tracker").at(0) != 0.0,
+                  .previous_wrapped_x = real_scalar("core_previous_wrapped_x", "core_tracker", 1),
+                  .unwrapped_x = real_scalar("core_unwrapped_x", "core_tracker", 2)};
+  step_ = integer_scalar("step", 0);
+  wall_.protocol = static_cast<WallProtocol>(integer_scalar("wall_protocol", 1));
+  frictional_ = integer_scalar("frictional", 2) != 0;
+  neighbor_builds_ = static_cast<std::size_t>(integer_scalar("neighbor_builds", 3));
+  p.mobile_begin = static_cast<std::size_t>(integer_scalar("mobile_begin", 4));
+  p.mobile_end = static_cast<std::size_t>(integer_scalar("mobile_end", 5));
   failure_.reset();
   if (energy_meter_) start_energy_balance();
 }

@@ -3,6 +3,7 @@
 # law) and tolerance at its top.
 set(OROWAN_KERNEL_TESTS
   static_overlap_test
+  contact_law_test
   collision_test
   oblique_collision_test
   energy_conservation_test
@@ -14,7 +15,8 @@ set(OROWAN_KERNEL_TESTS
   checkpoint_restore_test
   spin_stability_test
   dislocation_core_test
-  parameter_ranges_test)
+  parameter_ranges_test
+  phase_timers_test)
 
 foreach(test_name IN LISTS OROWAN_KERNEL_TESTS)
   add_executable(${test_name} ${test_name}.cpp)
