@@ -277,17 +277,20 @@ LEGEND_LOCATIONS = ("upper left", "lower right", "upper center", "lower center",
                     "center left", "upper right", "lower left")
 
 
-def clear_legend(ax, handles, preferred, avoid=(), **options):
-    """A legend at the preferred location unless it covers data points, drawn lines, texts or
-    the boxes in avoid (display coordinates): then at the one of LEGEND_LOCATIONS that covers
-    least (markers count most, then other legends and texts, then lines)."""
+def clear_legend(ax, handles, preferred, avoid=(), outside=(1.02, 1.0), **options):
+    """A legend at the preferred location unless it covers data points (their whole marker),
+    drawn lines, texts or the boxes in avoid (display coordinates): then at the first of
+    LEGEND_LOCATIONS that covers nothing, and outside the axes (upper left corner at `outside`,
+    axes coordinates) when every location inside covers something."""
     renderer = ax.figure.canvas.get_renderer()
     markers, strokes = [], []
+    radius = 0.0  # the largest marker's half size in pixels: a marker's edge counts too
     for line in ax.get_lines():
         xy = line.get_transform().transform(line.get_xydata())
         xy = xy[np.all(np.isfinite(xy), axis=1)]
-        if line.get_marker() not in (None, "None", "none", ""):
+        if line.get_marker() not in (None, "None", "none", "") and len(xy):
             markers.append(xy)
+            radius = max(radius, line.get_markersize() * ax.figure.dpi / 72 / 2)
         if line.get_linestyle() not in ("None", "none", "", " ") and len(xy) > 1:
             # Points every ~2 pixels along the drawn line.
             for start, end in zip(xy[:-1], xy[1:]):
@@ -311,13 +314,21 @@ def clear_legend(ax, handles, preferred, avoid=(), **options):
         legend = ax.legend(handles=handles, loc=location, **options)
         box = legend.get_window_extent(renderer).padded(3)
         legend.remove()
-        cost = (100 * inside(markers, box) + inside(strokes, box)
+        cost = (100 * inside(markers, box.padded(radius)) + inside(strokes, box)
                 + sum(shared_area(box, other) for other in boxes))
         if best_cost is None or cost < best_cost:
             best, best_cost = location, cost
         if cost == 0:
-            break
-    return ax.legend(handles=handles, loc=best, **options)
+            return ax.legend(handles=handles, loc=best, **options)
+    return ax.legend(handles=handles, loc="upper left", bbox_to_anchor=outside,
+                     borderaxespad=0.0, **options)
+
+
+def is_outside(ax, legend):
+    """True if the legend lies (mostly) outside the axes."""
+    renderer = ax.figure.canvas.get_renderer()
+    box, frame = legend.get_window_extent(renderer), ax.get_window_extent(renderer)
+    return box.x0 >= frame.x1 - 1
 
 
 def two_legends(ax, alpha_handles, size_handles, location_a="upper left",
@@ -326,7 +337,11 @@ def two_legends(ax, alpha_handles, size_handles, location_a="upper left",
     first = clear_legend(ax, alpha_handles, location_a, handletextpad=0.2)
     ax.add_artist(first)
     renderer = ax.figure.canvas.get_renderer()
-    clear_legend(ax, size_handles, location_b, avoid=[first.get_window_extent(renderer)],
+    box = first.get_window_extent(renderer)
+    # Outside the axes, the size legend goes below the first when that one is outside too.
+    below = ax.transAxes.inverted().transform((box.x0, box.y0))[1] - 0.04
+    clear_legend(ax, size_handles, location_b, avoid=[box],
+                 outside=(1.02, below if is_outside(ax, first) else 1.0),
                  handletextpad=0.2, title="size", title_fontsize=7.5)
 
 
