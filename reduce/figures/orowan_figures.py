@@ -48,7 +48,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import EllipseCollection  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
-from matplotlib.ticker import NullLocator  # noqa: E402
+from matplotlib.ticker import NullLocator, SymmetricalLogLocator  # noqa: E402
 
 FIGURES = (
     "stress_strain",
@@ -433,7 +433,7 @@ def steady_against(store, reference, x_name, x_label, y_of, y_label, log_y=True,
         no_data(ax, f"no run with positive {x_label} and {y_label}\nin {reference.label()}")
         return fig
     handles = by_alpha_and_size(ax, table, mask, x, y, yerr=yerr,
-                                xerr=table.get(x_name + "_error"))
+                                xerr=error_of(table, x_name + "_error"))
     log_axes(ax, True, log_y)
     ax.set_xlabel(x_label)
     ax.set_ylabel(y_label)
@@ -535,24 +535,41 @@ def plateau_fit(store, reference):
                         linestyle="none", color="C0", label=label, **ERROR_BARS)
     mu_0 = store.attribute("plateau_mu_0")
     slope = store.attribute("plateau_c")
-    smallest = np.min(friction[friction > 0], initial=1e-4)
-    grid = np.concatenate([[0.0], np.geomspace(smallest / 10, np.max(friction), 200)])
+    linthresh = zero_friction_axis(ax, friction)
+    grid = np.concatenate([np.linspace(0.0, linthresh, 20),
+                           np.geomspace(linthresh, max(np.max(friction), linthresh), 200)])
     ax.plot(grid, mu_0 + slope * grid, color="C3",
             label=(rf"$\mu_0 = {scientific(mu_0, store.attribute('plateau_mu_0_error'))}$"
                    "\n" rf"$c = {scientific(slope, store.attribute('plateau_c_error'))}$"))
     ax.plot(grid, store.attribute("study_plateau_mu_0") + store.attribute("study_plateau_c") * grid,
             color="0.5", linestyle="--", label="study (400,40), $e = 0.4$")
-    ax.set_xscale("symlog", linthresh=smallest / 10)
-    # Ticks at 0 and the decades from the linear threshold on (the default also labels 10^-6
-    # inside the linear part, on top of the 0).
-    ax.set_xticks([0.0] + [10.0**k for k in range(int(np.ceil(np.log10(smallest / 10))),
-                                                  int(np.floor(np.log10(np.max(grid)))) + 1)])
     ax.set_yscale("log")
     ax.set_xlabel(r"$\mu_p$")
     ax.set_ylabel(r"$\mu_b$")
     ax.set_title(store.attribute("plateau_subset", ""), fontsize=7)
-    ax.legend(loc="upper left")
+    handles, _ = ax.get_legend_handles_labels()
+    clear_legend(ax, handles, "upper left")
     return fig
+
+
+def zero_friction_axis(ax, friction):
+    """A symlog x axis on which mu_p = 0 sits at its true place: linear from 0 up to a decade
+    below the smallest nonzero mu_p, logarithmic above; major ticks at 0 and at the decades from
+    the threshold on (none inside the linear part to overprint the 0). Returns the threshold."""
+    nonzero = friction[friction > 0]
+    if not nonzero.size:  # only mu_p = 0: a linear axis centred on it
+        ax.set_xlim(-1e-3, 1e-3)
+        ax.set_xticks([0.0])
+        ax.xaxis.set_minor_locator(NullLocator())
+        return 1e-3
+    linthresh = 10.0 ** (np.floor(np.log10(np.min(nonzero))) - 1)
+    ax.set_xscale("symlog", linthresh=linthresh, linscale=0.5)
+    top = int(np.ceil(np.log10(np.max(nonzero))))
+    ax.set_xticks([0.0] + [10.0**k for k in range(int(round(np.log10(linthresh))), top + 1)])
+    ax.xaxis.set_minor_locator(SymmetricalLogLocator(linthresh=linthresh, base=10,
+                                                     subs=np.arange(2, 10)))
+    ax.set_xlim(-0.3 * linthresh, 10.0**top * 1.2)
+    return linthresh
 
 
 def empirical_fit(store, reference):
@@ -577,7 +594,8 @@ def empirical_fit(store, reference):
     if not np.any(mask):
         no_data(ax, "no run whose rate term dominates its friction term")
     else:
-        handles = by_alpha_and_size(ax, table, mask, rate, y, yerr=table["mu_b_error"],
+        handles = by_alpha_and_size(ax, table, mask, rate, y,
+                                    yerr=error_of(table, "mu_b_error"),
                                     open_mask=~fitted)
         grid = np.geomspace(np.min(rate[mask]), np.max(rate[mask]), 200)
         ax.plot(grid, mu_0 + grid, color="k", linewidth=1.0)
@@ -589,7 +607,8 @@ def empirical_fit(store, reference):
     ax = axes[1]
     prediction = table["empirical_mu_b"]
     mask = positive(prediction, mu)
-    handles = by_alpha_and_size(ax, table, mask, prediction, mu, yerr=table["mu_b_error"],
+    handles = by_alpha_and_size(ax, table, mask, prediction, mu,
+                                yerr=error_of(table, "mu_b_error"),
                                 open_mask=~fitted)
     limits = np.array([min(np.min(prediction[mask]), np.min(mu[mask])),
                        max(np.max(prediction[mask]), np.max(mu[mask]))])
@@ -927,13 +946,13 @@ def make_all(store):
                 transform=ax.get_yaxis_transform(), va="bottom", fontsize=7, color="0.4")
 
     def column(name):
-        return lambda t: (t[name], t.get(name + "_error"))
+        return lambda t: (t[name], error_of(t, name + "_error"))
 
     return {
         "stress_strain": lambda: stress_strain(store, reference),
         "shear_stress_vs_rate": lambda: steady_against(
             store, reference, "shear_rate", r"$\dot\gamma$ (s$^{-1}$)",
-            lambda t: (-t["sigma_xy"], t["sigma_xy_error"]), r"$-\sigma_{xy}$ (Pa)"),
+            lambda t: (-t["sigma_xy"], error_of(t, "sigma_xy_error")), r"$-\sigma_{xy}$ (Pa)"),
         "deficit_vs_rate": lambda: steady_against(
             store, reference, "shear_rate", r"$\dot\gamma$ (s$^{-1}$)",
             column("coordination_deficit"), r"$N(6-Z)$"),
