@@ -454,67 +454,85 @@ def collapse_note(store, name):
 
 
 def friction_and_damping(store, reference):
+    """mu_b against v_d/v_s by mu_p (a) and by e (b), mu_b/alpha^{1/2} against kappa v_d/v_s by
+    e (c): only the panels that compare two values or more are drawn (a campaign with one e has
+    no (b) and (c)); with none of them, (a) alone for the one value there is."""
     table = store.reduced
-    fig, axes = plt.subplots(1, 3, figsize=(DOUBLE_COLUMN, 2.6))
-    titles = ("(a) by $\\mu_p$", "(b) by $e$", "(c) damping")
     if not store.count:
-        for ax, title in zip(axes, titles):
-            no_data(ax, "no reduced shear run", title)
+        fig, ax = plt.subplots(figsize=(SINGLE_COLUMN, 2.6))
+        no_data(ax, "no reduced shear run", "friction and damping")
         return fig
-    x = table["v_d_over_v_s"]
-    mu = table["mu_b"]
-    mu_error = error_of(table, "mu_b_error")
-    usable = positive(x, mu)
+    panels = damping_panels(table, reference)
+    applies = [p for p in panels if p["values"] >= 2]
+    if not applies:
+        applies = [p for p in panels if p["values"] >= 1][:1]
+    if not applies:
+        fig, ax = plt.subplots(figsize=(SINGLE_COLUMN, 2.6))
+        no_data(ax, "no run with positive values", "friction and damping")
+        return fig
+    fig, axes = plt.subplots(1, len(applies), squeeze=False,
+                             figsize=(SINGLE_COLUMN if len(applies) == 1
+                                      else DOUBLE_COLUMN * len(applies) / 3, 2.6))
     invalid = invalid_of(table)
-    shown_invalid = [False]
-
-    def panel(ax, mask, key, symbol, cmap, x_values, y_values, y_errors, x_label, y_label,
-              title):
-        values = sorted(np.unique(table[key][mask]))
-        if not np.any(mask) or not values:
-            no_data(ax, "no run with positive values", title)
-            return
-        if len(values) < 2 and key is not None:
-            ax.text(0.03, 0.97, f"only one {symbol} in this campaign", transform=ax.transAxes,
-                    va="top", fontsize=7, color="0.4")
-        for colour, value in zip(colours(len(values), cmap), values):
-            keep = mask & np.isclose(table[key], value, rtol=0, atol=1e-15)
-            for subset, shape, label in ((keep & ~invalid, "o", rf"${symbol} = {value:g}$"),
-                                         (keep & invalid, "x", None)):
-                if not np.any(subset):
-                    continue
-                ax.errorbar(x_values[subset], y_values[subset],
-                            yerr=None if y_errors is None else y_errors[subset], marker=shape,
-                            linestyle="none", color=colour, label=label, **ERROR_BARS)
-        log_axes(ax)
-        ax.set_xlabel(x_label)
-        ax.set_ylabel(y_label)
-        ax.set_title(title)
-        handles = [Line2D([], [], color=c, marker="o", linestyle="none",
-                          label=rf"${symbol} = {v:g}$")
-                   for c, v in zip(colours(len(values), cmap), values)]
-        shown_invalid[0] |= bool(np.any(mask & invalid))
-        ax.legend(handles=handles, loc="lower right")
-
-    panel(axes[0], usable & reference.mask(table, friction=False), "friction", r"\mu_p", "viridis",
-          x, mu, mu_error, r"$v_d/v_s$", r"$\mu_b$",
-          f"(a) by $\\mu_p$, {reference.label(friction=False)}")
-    panel(axes[1], usable & reference.mask(table, restitution=False), "restitution", "e", "cividis",
-          x, mu, mu_error, r"$v_d/v_s$", r"$\mu_b$",
-          f"(b) by $e$, {reference.label(restitution=False)}")
-    scaled_x = table["kappa"] * x
-    scaled_mu = mu / np.sqrt(table["alpha"])
-    panel(axes[2], positive(scaled_x, scaled_mu) & reference.mask(table, restitution=False),
-          "restitution", "e", "cividis", scaled_x, scaled_mu,
-          None if mu_error is None else mu_error / np.sqrt(table["alpha"]),
-          r"$\kappa\, v_d/v_s$", r"$\mu_b/\alpha^{1/2}$",
-          f"(c) damping, {reference.label(restitution=False)}")
-    if shown_invalid[0]:  # one entry for the three panels, below them, clear of the points
+    shown_invalid = False
+    for letter, ax, panel in zip("abc", axes[0], applies):
+        title = f"({letter}) {panel['title']}" if len(applies) > 1 else panel["title"]
+        damping_panel(ax, table, panel, invalid, title)
+        shown_invalid |= bool(np.any(panel["mask"] & invalid))
+    if shown_invalid:  # one entry for all panels, below them, clear of the points
         fig.tight_layout(rect=(0, 0.06, 1, 1))
         fig.legend(handles=[invalid_handle()], loc="lower center", bbox_to_anchor=(0.5, 0.0))
     else:
         fig.tight_layout()
     return fig
+
+
+def damping_panels(table, reference):
+    """The three panels of friction_and_damping: mask, grouping column, axes and the number of
+    distinct values of the grouping column among the runs shown."""
+    x = table["v_d_over_v_s"]
+    mu = table["mu_b"]
+    mu_error = error_of(table, "mu_b_error")
+    scaled_x = table["kappa"] * x
+    scaled_mu = mu / np.sqrt(table["alpha"])
+    panels = (
+        dict(mask=positive(x, mu) & reference.mask(table, friction=False), key="friction",
+             symbol=r"\mu_p", cmap="viridis", x=x, y=mu, yerr=mu_error, x_label=r"$v_d/v_s$",
+             y_label=r"$\mu_b$", title=f"by $\\mu_p$, {reference.label(friction=False)}"),
+        dict(mask=positive(x, mu) & reference.mask(table, restitution=False), key="restitution",
+             symbol="e", cmap="cividis", x=x, y=mu, yerr=mu_error, x_label=r"$v_d/v_s$",
+             y_label=r"$\mu_b$", title=f"by $e$, {reference.label(restitution=False)}"),
+        dict(mask=positive(scaled_x, scaled_mu) & reference.mask(table, restitution=False),
+             key="restitution", symbol="e", cmap="cividis", x=scaled_x, y=scaled_mu,
+             yerr=None if mu_error is None else mu_error / np.sqrt(table["alpha"]),
+             x_label=r"$\kappa\, v_d/v_s$", y_label=r"$\mu_b/\alpha^{1/2}$",
+             title=f"damping, {reference.label(restitution=False)}"),
+    )
+    for panel in panels:
+        panel["values"] = len(np.unique(table[panel["key"]][panel["mask"]]))
+    return panels
+
+
+def damping_panel(ax, table, panel, invalid, title):
+    """One panel of friction_and_damping: a colour per value of the grouping column."""
+    mask, key, symbol = panel["mask"], panel["key"], panel["symbol"]
+    values = sorted(np.unique(table[key][mask]))
+    value_colours = colours(len(values), panel["cmap"])
+    for colour, value in zip(value_colours, values):
+        keep = mask & np.isclose(table[key], value, rtol=0, atol=1e-15)
+        for subset, shape in ((keep & ~invalid, "o"), (keep & invalid, "x")):
+            if not np.any(subset):
+                continue
+            ax.errorbar(panel["x"][subset], panel["y"][subset],
+                        yerr=None if panel["yerr"] is None else panel["yerr"][subset],
+                        marker=shape, linestyle="none", color=colour, **ERROR_BARS)
+    log_axes(ax)
+    ax.set_xlabel(panel["x_label"])
+    ax.set_ylabel(panel["y_label"])
+    ax.set_title(title)
+    handles = [Line2D([], [], color=c, marker="o", linestyle="none", label=rf"${symbol} = {v:g}$")
+               for c, v in zip(value_colours, values)]
+    clear_legend(ax, handles, "lower right")
 
 
 def plateau_fit(store, reference):
