@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The study's figures from a reduced orowan store (`orowan reduce STORE` runs this).
 
-Usage: orowan_figures.py STORE --out DIRECTORY [--formats png,pdf]
+Usage: orowan_figures.py STORE --out DIRECTORY [--formats png,pdf] [--linear-signed]
 
 Reads /results/reduced (the table and fit attributes written by `orowan reduce`),
 /results/runs, /results/series and /results/final (or /results/relaxed) of STORE (schema:
@@ -363,7 +363,7 @@ def log_axes(ax, x=True, y=True):
 # The figures
 # --------------------------------------------------------------------------------------------
 
-def stress_strain(store, reference):
+def stress_strain(store, reference, linear_signed=False):
     table = store.reduced
     fig, axes = plt.subplots(4, 1, figsize=(SINGLE_COLUMN, 6.4), sharex=True)
     mask = reference.mask(table) if store.count else np.zeros(0, dtype=bool)
@@ -398,21 +398,52 @@ def stress_strain(store, reference):
                     label=rf"$\dot\gamma = {table['shear_rate'][row]:g}\,$s$^{{-1}}$")
         log_strain |= strain[-1] > 30 * np.min([store.series(table["run_row"][r], "strain")[-1]
                                                 for r in rows])
+    notes = []
     for ax, label in zip(axes, labels):
         ax.set_ylabel(label)
-        values = np.concatenate([line.get_ydata() for line in ax.get_lines()])
-        values = values[np.isfinite(values)]
-        # Log where the study uses it: the friction and the deficit span decades over the rates.
-        if values.size and np.mean(values > 0) > 0.9 and label != labels[2]:
-            ax.set_yscale("log")
-            ax.set_ylim(bottom=max(np.percentile(values[values > 0], 1) / 2, 1e-12))
+        note = stress_axis(ax, log_allowed=label != labels[2], linear_signed=linear_signed)
+        if note:
+            notes.append(f"{label}: {note}")
     if log_strain:
         axes[-1].set_xscale("log")
     axes[-1].set_xlabel(r"strain $\gamma$")
     axes[0].set_title(rf"({size[0]},{size[1]}), $\alpha = {alpha:g}$, {reference.label()}")
-    axes[0].legend(loc="best", ncol=2, fontsize=6.5)
     fig.align_ylabels(axes)
+    # The rates' legend below the panels, off the curves, and below it what the axes leave out.
+    handles, names = axes[0].get_legend_handles_labels()
+    note_height = 0.018 * len(notes)
+    fig.tight_layout(rect=(0, 0.024 * ((len(names) + 2) // 3) + note_height + 0.01, 1, 1))
+    fig.legend(handles, names, loc="lower center", ncol=3, fontsize=6.5, handlelength=1.5,
+               columnspacing=1.0, bbox_to_anchor=(0.5, note_height))
+    if notes:
+        fig.text(0.5, 0.0, "\n".join(notes), ha="center", va="bottom", fontsize=6, color="0.3")
     return fig
+
+
+def stress_axis(ax, log_allowed, linear_signed):
+    """The y axis of one stress_strain panel. Log where the study uses it (the values span
+    decades over the rates): a quantity that changes sign is then drawn where positive only
+    (a log axis cannot show the rest); with linear_signed (--linear-signed), or when most of
+    its values are not positive, a quantity that changes sign gets a linear axis with all of
+    its values and a line at 0 instead. Returns the note for the caption ("" if none)."""
+    lines = ax.get_lines()
+    values = np.concatenate([line.get_ydata() for line in lines]) if lines else np.zeros(0)
+    values = values[np.isfinite(values)]
+    if not values.size or not log_allowed:
+        return ""
+    signed = np.any(values <= 0)
+    if signed and (linear_signed or np.mean(values > 0) < 0.5):
+        ax.axhline(0.0, color="0.5", linestyle=":", linewidth=0.6, zorder=0)
+        return "linear (changes sign)"
+    positive_values = values[values > 0]
+    ax.set_yscale("log")
+    ax.set_ylim(bottom=max(np.percentile(positive_values, 1) / 2, 1e-12))
+    if not signed:
+        return ""
+    for line in lines:  # gaps where the value is not positive, not spikes to the axis
+        y = np.asarray(line.get_ydata(), dtype=float)
+        line.set_ydata(np.where(y > 0, y, np.nan))
+    return f"log, {int(np.sum(values <= 0))} of {values.size} records $\\leq 0$ left out"
 
 
 def steady_against(store, reference, x_name, x_label, y_of, y_label, log_y=True, extra=None,
@@ -951,7 +982,7 @@ def configuration(store, reference):
     return fig
 
 
-def make_all(store):
+def make_all(store, linear_signed=False):
     reference = Reference(store.reduced) if store.count else None
     table = store.reduced
     if reference is None:
@@ -967,7 +998,7 @@ def make_all(store):
         return lambda t: (t[name], error_of(t, name + "_error"))
 
     return {
-        "stress_strain": lambda: stress_strain(store, reference),
+        "stress_strain": lambda: stress_strain(store, reference, linear_signed),
         "shear_stress_vs_rate": lambda: steady_against(
             store, reference, "shear_rate", r"$\dot\gamma$ (s$^{-1}$)",
             lambda t: (-t["sigma_xy"], error_of(t, "sigma_xy_error")), r"$-\sigma_{xy}$ (Pa)"),
@@ -997,13 +1028,16 @@ def main():
     parser.add_argument("store", help="HDF5 store reduced by `orowan reduce`")
     parser.add_argument("--out", required=True, help="directory for the figures")
     parser.add_argument("--formats", default="png,pdf", help="comma-separated file formats")
+    parser.add_argument("--linear-signed", action="store_true",
+                        help="stress_strain: linear axes for quantities that change sign "
+                             "(default: log, drawn where positive)")
     arguments = parser.parse_args()
     paper_style()
     os.makedirs(arguments.out, exist_ok=True)
     store = Store(arguments.store)
     formats = [f.strip() for f in arguments.formats.split(",") if f.strip()]
     written = []
-    for name, make in make_all(store).items():
+    for name, make in make_all(store, arguments.linear_signed).items():
         figure = make()
         empty = sum(any(t.get_text().startswith("no data:") for t in ax.texts) for ax in figure.axes)
         if empty:
