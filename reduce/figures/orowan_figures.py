@@ -8,19 +8,24 @@ Reads /results/reduced (the table and fit attributes written by `orowan reduce`)
 docs/store.md; quantities: docs/reduce.md) and writes, in PNG and PDF:
 
   stress_strain                     stress ratio, shear stress, normal stress and N(6-Z) against
-                                    strain for the rates of one size (the reference group)
+                                    strain for the rates of one size (the reference group); a
+                                    quantity that changes sign drawn where positive on its log
+                                    axis, or on a linear axis with --linear-signed
   shear_stress_vs_rate              steady -sigma_xy against the shear rate
   deficit_vs_rate                   steady N(6-Z) against the shear rate
   friction_vs_velocity_ratio        mu_b against v_d/v_s
   scaled_deficit_vs_velocity_ratio  N(6-Z) alpha^{3/2} against v_d/v_s, with the regime threshold
   friction_vs_inertial_number       mu_b against I
   friction_and_damping              mu_b against v_d/v_s by mu_p and by e, and mu_b/alpha^{1/2}
-                                    against kappa v_d/v_s
+                                    against kappa v_d/v_s by e: only the panels that compare
+                                    two values or more
   plateau_fit                       mu_b against mu_p at the plateau fit's rate, with the fit
+                                    (symlog mu_p axis: mu_p = 0 at 0)
   empirical_fit                     mu_b - c_mu mu_p against the fitted rate variable
                                     c_0 kappa alpha^{1/2} v_d/v_s + c_1 (v_d/v_s)^3, with the fit
-  configuration                     a configuration coloured by contact number: the dislocation
-                                    core is where the contact number departs from 6
+  configuration                     a configuration coloured by contact number: the whole cell
+                                    and a zoom on the dislocation core (the largest cluster of
+                                    mobile particles whose contact number departs from 6)
   core_trajectory                   the core's glide relative to the upper half, (core_x - v_w t)/L
                                     in passes, for the rates of one scene (most rates, mu_p = 0
                                     preferred): per unit strain against strain, with Orowan's
@@ -32,7 +37,8 @@ docs/store.md; quantities: docs/reduce.md) and writes, in PNG and PDF:
 Unless a figure compares them, the panels show the reference group: mu_p = its smallest value and
 e = the value closest to 0.4 (the study's), all alpha and sizes. Runs the reducer flagged
 numerically invalid (numerically_valid = 0) are crosses; error bars are the reducer's standard
-errors. A panel without data says so (also for quantities an older store did not record).
+errors (where the store has them). Legends sit where they hide no point, else outside the
+axes. A panel without data says so (also for quantities an older store did not record).
 Needs /usr/bin/python3 with python3-matplotlib, python3-h5py and python3-numpy (Debian).
 """
 
