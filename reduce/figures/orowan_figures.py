@@ -948,9 +948,9 @@ def relaxed_state(store):
 def largest_cluster(x, y, candidates, length, reach):
     """Indices of the largest cluster among the candidate particles (centres closer than
     reach, periodic in x): the dislocation core when the candidates are the mobile particles
-    with Z != 6. Empty without candidates."""
+    with Z != 6. Empty without candidates; all of them when there are too many to pair up."""
     members = np.flatnonzero(candidates)
-    if not members.size:
+    if not members.size or members.size > 4000:  # > 4000: a broken-down crystal, one "core"
         return members
     dx = x[members][:, None] - x[members][None, :]
     dx -= length * np.round(dx / length)
