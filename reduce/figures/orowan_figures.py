@@ -283,11 +283,12 @@ LEGEND_LOCATIONS = ("upper left", "lower right", "upper center", "lower center",
                     "center left", "upper right", "lower left")
 
 
-def clear_legend(ax, handles, preferred, avoid=(), outside=(1.02, 1.0), **options):
+def clear_legend(ax, handles, preferred, avoid=(), outside=(1.02, 1.0), outside_columns=1,
+                 **options):
     """A legend at the preferred location unless it covers data points (their whole marker),
     drawn lines, texts or the boxes in avoid (display coordinates): then at the first of
     LEGEND_LOCATIONS that covers nothing, and outside the axes (upper left corner at `outside`,
-    axes coordinates) when every location inside covers something."""
+    axes coordinates; outside_columns columns) when every location inside covers something."""
     renderer = ax.figure.canvas.get_renderer()
     markers, strokes = [], []
     radius = 0.0  # the largest marker's half size in pixels: a marker's edge counts too
@@ -327,7 +328,7 @@ def clear_legend(ax, handles, preferred, avoid=(), outside=(1.02, 1.0), **option
         if cost == 0:
             return ax.legend(handles=handles, loc=best, **options)
     return ax.legend(handles=handles, loc="upper left", bbox_to_anchor=outside,
-                     borderaxespad=0.0, **options)
+                     borderaxespad=0.0, ncol=outside_columns, **options)
 
 
 def is_outside(ax, legend):
@@ -511,17 +512,42 @@ def friction_and_damping(store, reference):
                              figsize=(SINGLE_COLUMN if len(applies) == 1
                                       else DOUBLE_COLUMN * len(applies) / 3, 2.6))
     invalid = invalid_of(table)
-    shown_invalid = False
+    shown_invalid, legends = False, []
     for letter, ax, panel in zip("abc", axes[0], applies):
         title = f"({letter}) {panel['title']}" if len(applies) > 1 else panel["title"]
-        damping_panel(ax, table, panel, invalid, title)
+        legends.append(damping_panel(ax, table, panel, invalid, title))
         shown_invalid |= bool(np.any(panel["mask"] & invalid))
+    # The panels' places first, then each legend where it hides no point (else below the
+    # panel, where no neighbour is), then room below for those.
+    rect = (0, 0.06, 1, 1) if shown_invalid else (0, 0, 1, 1)
+    fig.tight_layout(rect=rect)
+    renderer = fig.canvas.get_renderer()
+    lowest = np.inf  # the bottom of the lowest legend, pixels
+    for ax, handles in zip(axes[0], legends):
+        label_bottom = ax.get_tightbbox(renderer).y0  # below the x label
+        below = ax.transAxes.inverted().transform((0, label_bottom - 4))[1]
+        legend = clear_legend(ax, handles, "lower right", outside=(0.0, below),
+                              outside_columns=min(len(handles), 3), handletextpad=0.2,
+                              columnspacing=0.8)
+        lowest = min(lowest, legend.get_window_extent(renderer).y0)
+    grow_below(fig, rect[1] * fig.bbox.height + 4 - lowest)
     if shown_invalid:  # one entry for all panels, below them, clear of the points
-        fig.tight_layout(rect=(0, 0.06, 1, 1))
         fig.legend(handles=[invalid_handle()], loc="lower center", bbox_to_anchor=(0.5, 0.0))
-    else:
-        fig.tight_layout()
     return fig
+
+
+def grow_below(fig, pixels):
+    """Room for what hangs below the axes: the figure taller by pixels at the bottom, the axes
+    keeping their size and places relative to the top (legends placed in them stay valid)."""
+    if not pixels > 0:
+        return
+    height = fig.get_figheight()
+    grown = height + pixels / fig.dpi
+    for ax in fig.axes:
+        box = ax.get_position()
+        ax.set_position([box.x0, 1 - (1 - box.y0) * height / grown, box.width,
+                         box.height * height / grown])
+    fig.set_figheight(grown)
 
 
 def damping_panels(table, reference):
@@ -551,7 +577,8 @@ def damping_panels(table, reference):
 
 
 def damping_panel(ax, table, panel, invalid, title):
-    """One panel of friction_and_damping: a colour per value of the grouping column."""
+    """One panel of friction_and_damping: a colour per value of the grouping column; returns
+    the legend handles."""
     mask, key, symbol = panel["mask"], panel["key"], panel["symbol"]
     values = sorted(np.unique(table[key][mask]))
     value_colours = colours(len(values), panel["cmap"])
@@ -569,7 +596,7 @@ def damping_panel(ax, table, panel, invalid, title):
     ax.set_title(title)
     handles = [Line2D([], [], color=c, marker="o", linestyle="none", label=rf"${symbol} = {v:g}$")
                for c, v in zip(value_colours, values)]
-    clear_legend(ax, handles, "lower right")
+    return handles
 
 
 def plateau_fit(store, reference):
