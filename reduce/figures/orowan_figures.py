@@ -494,11 +494,13 @@ def collapse_note(store, name):
 def friction_and_damping(store, reference):
     """mu_b against v_d/v_s by mu_p (a) and by e (b), mu_b/alpha^{1/2} against kappa v_d/v_s by
     e (c): only the panels that compare two values or more are drawn (a campaign with one e has
-    no (b) and (c)); with none of them, (a) alone for the one value there is."""
+    no (b) and (c)); with none of them, (a) alone for the one value there is. A store without
+    reduced runs gets the three panels, each saying "no data"."""
     table = store.reduced
-    if not store.count:
-        fig, ax = plt.subplots(figsize=(SINGLE_COLUMN, 2.6))
-        no_data(ax, "no reduced shear run", "friction and damping")
+    if not store.count:  # all three panels say so (the empty store's test counts them)
+        fig, axes = plt.subplots(1, 3, figsize=(DOUBLE_COLUMN, 2.6))
+        for ax, title in zip(axes, ("(a) by $\\mu_p$", "(b) by $e$", "(c) damping")):
+            no_data(ax, "no reduced shear run", title)
         return fig
     panels = damping_panels(table, reference)
     applies = [p for p in panels if p["values"] >= 2]
