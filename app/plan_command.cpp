@@ -28,6 +28,7 @@
 #include "engine/campaign/run_plan.hpp"
 #include "engine/campaign/schedule_estimate.hpp"
 #include "engine/campaign/spin_stability.hpp"
+#include "engine/store/store_size.hpp"
 
 namespace orowan::app {
 namespace {
@@ -156,6 +157,11 @@ void print_cluster(const PlanOptions& options, const engine::RunPlan& plan,
       "  checkpoints:    every {} steps = {} of the longest run (what a crash can lose; the "
       "time-limit signal loses nothing)\n",
       campaign.protocol.checkpoint_interval, duration(checkpoint_seconds));
+  const long minutes = std::lround(*options.walltime_hours * 60.0);
+  fmt::print(
+      "  submit:         OROWAN=$PWD/build/orowan sbatch --ntasks={} --time={}:{:02}:00 "
+      "slurm/campaign.sbatch {}\n",
+      shape.cores, minutes / 60, minutes % 60, campaign.source_path);
   if (shape.schedule.efficiency() < 0.8) {
     const double useful_cores = shape.schedule.busy_core_seconds / shape.schedule.critical_path;
     fmt::print(
@@ -239,6 +245,12 @@ void print_plan(const PlanOptions& options, const engine::Campaign& campaign,
       "longest chain:   {} (a relaxation and its longest shear run: no core count is "
       "faster)\n",
       duration(schedule.critical_path));
+
+  const std::uint64_t store_bytes = engine::expected_store_bytes(engine::store_shape(plan));
+  const double megabytes = static_cast<double>(store_bytes) / 1e6;
+  fmt::print("store size:      {}, allocated at creation (it does not grow as runs finish)\n",
+             megabytes >= 1e3 ? fmt::format("{:.3g} GB", megabytes / 1e3)
+                              : fmt::format("{:.3g} MB", megabytes));
 
   fmt::print("\nlaunch on {} core{}:  mpirun -np {} orowan run {}\n", options.cores,
              options.cores == 1 ? "" : "s", options.cores + 1, campaign.source_path);

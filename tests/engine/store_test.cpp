@@ -15,6 +15,7 @@
 #include "engine/campaign/campaign.hpp"
 #include "engine/campaign/run_plan.hpp"
 #include "engine/store/store_extension.hpp"
+#include "engine/store/store_size.hpp"
 #include "hdf5/dataset.hpp"
 #include "hdf5/dimension_scale.hpp"
 #include "store/store_schema.hpp"
@@ -256,6 +257,23 @@ TEST_F(StoreTest, RefusesFilesThatAreNotStores) {
   EXPECT_THROW(Store::open_serial(file), StoreError);
   std::ofstream(path("garbage.h5")) << "not HDF5 at all";
   EXPECT_THROW(Store::open_serial(path("garbage.h5")), StoreError);
+}
+
+// `orowan plan` quotes the store's size before it exists (engine/store/store_size.hpp): the
+// file of a freshly created store is that large, plus HDF5's metadata (attributes, scales,
+// B-trees: well under 1 MB for the tiny campaign).
+TEST_F(StoreTest, FileIsAsLargeAsThePlanSays) {
+  const Campaign campaign = parse_campaign(testing::tiny_campaign_yaml(), "tiny.yaml");
+  const RunPlan plan = plan_runs(campaign);
+  const std::string file = path("size.h5");
+  {
+    Store store = Store::create(MPI_COMM_WORLD, file, campaign, plan);
+    store.close();
+  }
+  const auto expected = static_cast<double>(expected_store_bytes(store_shape(plan)));
+  const auto actual = static_cast<double>(std::filesystem::file_size(file));
+  EXPECT_GE(actual, expected);
+  EXPECT_LE(actual, expected + 1e6) << "expected " << expected << " B";
 }
 
 }  // namespace
