@@ -17,9 +17,10 @@
 #include <vector>
 
 #include "app/commands.hpp"
-#include "hdf5/dataset.hpp"
+#include "app/json_text.hpp"
 #include "engine/store/lock_file.hpp"
 #include "engine/store/store.hpp"
+#include "hdf5/dataset.hpp"
 
 namespace orowan::app {
 namespace {
@@ -30,7 +31,13 @@ struct StatusOptions {
   std::string store_path;
   bool summary_only = false;
   bool failed_only = false;
+  bool json = false;
+  std::vector<std::string> states;  // list only runs in these states (empty: all)
 };
+
+// A run's state as `status` names it: pending, running (or interrupted), converged (an
+// adaptive run that stopped early), done, failed.
+std::string state_of(const engine::RunRecord& record, bool campaign_running);
 
 const char* status_name(RunStatus status, bool campaign_running) {
   switch (status) {
@@ -64,6 +71,20 @@ std::pair<bool, std::string> campaign_state(const std::string& store_path) {
   return {false, fmt::format("not running: the lock {} of pid {} on host {} is stale (that job "
                              "died); the next `orowan run` takes it over",
                              lock_path, holder->pid, holder->host)};
+}
+
+std::string state_of(const engine::RunRecord& record, bool campaign_running) {
+  if (record.status == RunStatus::done && record.stop_reason == "converged") return "converged";
+  return status_name(record.status, campaign_running);
+}
+
+// --state done also lists the converged runs (they are done, early).
+bool listed(const StatusOptions& options, const std::string& state) {
+  if (options.failed_only && state != "failed") return false;
+  if (options.states.empty()) return true;
+  for (const std::string& wanted : options.states)
+    if (wanted == state || (wanted == "done" && state == "converged")) return true;
+  return false;
 }
 
 int show_status(const StatusOptions& options) {
@@ -111,6 +132,43 @@ int show_status(const StatusOptions& options) {
     for (std::size_t k = 0; k < run_row.size(); ++k)
       verdicts[run_row[k]] = {valid.at(k) != 0, reasons.at(k)};
   }
+  if (options.json) {
+    fmt::print("{{\n  \"store\": {},\n  \"campaign\": {},\n  \"campaign_hash\": {},\n",
+               json_string(options.store_path), json_string(store.campaign_name()),
+               json_string(store.campaign_hash()));
+    fmt::print("  \"campaign_running\": {},\n  \"campaign_state\": {},\n",
+               running ? "true" : "false", json_string(campaign_line));
+    fmt::print(
+        "  \"counts\": {{\"total\": {}, \"done\": {}, \"{}\": {}, \"pending\": {}, "
+        "\"failed\": {}}},\n",
+        records.size(), counts[2], running ? "running" : "interrupted", counts[1], counts[0],
+        counts[3]);
+    fmt::print("  \"particle_steps\": {},\n  \"progress\": {},\n", json_number(total),
+               json_number(fraction));
+    fmt::print("  \"runs\": [");
+    bool first = true;
+    for (std::size_t r = 0; r < records.size() && !options.summary_only; ++r) {
+      const engine::RunRecord& record = records[r];
+      const std::string state = state_of(record, running);
+      if (!listed(options, state)) continue;
+      const auto verdict = verdicts.find(static_cast<std::int64_t>(r));
+      fmt::print(
+          "{}\n    {{\"row\": {}, \"id\": {}, \"kind\": \"{}\", \"N_x\": {}, \"N_y\": {}, "
+          "\"alpha\": {}, \"restitution\": {}, \"shear_rate\": {}, \"friction\": {}, "
+          "\"state\": {}, \"steps_done\": {}, \"steps\": {}, \"numerically_valid\": {}, "
+          "\"validity_reason\": {}, \"failure_reason\": {}}}",
+          first ? "" : ",", r, json_string(ids[r]), kind[r] == 1 ? "shear" : "relaxation",
+          cells_x[r], rows[r], json_number(alpha[r]), json_number(restitution[r]),
+          json_number(shear_rate[r]), json_number(friction[r]), json_string(state),
+          record.steps_done, steps[r],
+          verdict == verdicts.end() ? "null" : (verdict->second.valid ? "true" : "false"),
+          verdict == verdicts.end() ? "null" : json_string(verdict->second.reason),
+          record.status == RunStatus::failed ? json_string(record.failure_reason) : "null");
+      first = false;
+    }
+    fmt::print("{}]\n}}\n", first ? "" : "\n  ");
+    return done;
+  }
   fmt::print("store     {}\n", options.store_path);
   fmt::print("campaign  '{}' (hash {}), {}\n", store.campaign_name(), store.campaign_hash(),
              campaign_line);
@@ -134,7 +192,7 @@ int show_status(const StatusOptions& options) {
       verdicts.empty() ? "" : "valid");
   for (std::size_t r = 0; r < records.size(); ++r) {
     const engine::RunRecord& record = records[r];
-    if (options.failed_only && record.status != RunStatus::failed) continue;
+    if (!listed(options, state_of(record, running))) continue;
     const bool shear = kind[r] == 1;
     const bool ended = record.status == RunStatus::done || record.status == RunStatus::failed;
     const double percent =
@@ -151,10 +209,7 @@ int show_status(const StatusOptions& options) {
         shear ? fmt::format("{:g}", shear_rate[r]) : "-",
         shear ? fmt::format("{:g}", friction[r]) : "-",
         // An adaptive run that stopped early is done; say why it has fewer steps.
-        record.status == RunStatus::done && record.stop_reason == "converged"
-            ? "converged"
-            : status_name(record.status, running),
-        record.steps_done, steps[r], percent, valid_column);
+        state_of(record, running), record.steps_done, steps[r], percent, valid_column);
     if (verdict != verdicts.end() && !verdict->second.valid) {
       fmt::print("       flagged: {}\n", verdict->second.reason);
     }
@@ -180,6 +235,14 @@ void add_status_command(CLI::App& app, int& exit_code) {
       ->check(CLI::ExistingFile);
   command->add_flag("--summary", options->summary_only, "only the counts, no per-run table");
   command->add_flag("--failed", options->failed_only, "list only the failed runs");
+  command
+      ->add_option("--state", options->states,
+                   "list only runs in these states (repeatable): pending, running, interrupted, "
+                   "done (includes converged), converged, failed")
+      ->check(CLI::IsMember({"pending", "running", "interrupted", "done", "converged", "failed"}));
+  command->add_flag("--json", options->json,
+                    "print the counts and the runs as JSON on stdout (for scripts; --summary and "
+                    "--state apply)");
   command->callback([options, &exit_code] {
     try {
       exit_code = show_status(*options);
