@@ -326,8 +326,11 @@ reference_store=$work/reference/$store_name
 h5diff "$reference_store" "$slurm_store" /results /results ||
   fail "h5diff: the requeued campaign's /results differ from the uninterrupted campaign's"
 note "h5diff: /results identical"
-statuses=$(h5dump -y -w 0 -d /results/runs/status "$slurm_store" |
-  sed -n '/DATA {/,/}/p' | sed '1d;$d' | tr -s ', ' '\n' | grep -v '^$')
+# h5py, not h5dump's text: the dataset's attributes (units, description) print DATA blocks too.
+statuses=$(HDF5_USE_FILE_LOCKING=FALSE /usr/bin/python3 -c '
+import sys, h5py
+print("\n".join(str(v) for v in h5py.File(sys.argv[1], "r")["/results/runs/status"][()]))
+' "$slurm_store")
 run_count=$(wc -l <<<"$statuses")
 not_done=$(grep -vcx 2 <<<"$statuses")
 ((run_count > 0 && not_done == 0)) ||
