@@ -18,12 +18,13 @@ campaign="$CAMPAIGNS/engine_long.yaml"
 run_ranks 2 "$campaign" --store reference.h5 >reference.log 2>&1 || { cat reference.log; fail "reference"; }
 
 done_before=0
+store=signalled.h5  # the store the next interrupt() works on
 interrupt() {  # ranks, signal, target (job | ranks), runs done before the signal[, exit code]
   local ranks=$1 signal=$2 target=$3 at_least=$4 expected=${5:-3} code=0
   touch started.marker
-  start_ranks "$ranks" "$campaign" --store signalled.h5 >signal.log 2>&1
-  wait_for 120 some_done_and_checkpointed signalled.h5 "$at_least" started.marker
-  done_before=$(count_runs signalled.h5 done)
+  start_ranks "$ranks" "$campaign" --store "$store" >signal.log 2>&1
+  wait_for 120 some_done_and_checkpointed "$store" "$at_least" started.marker
+  done_before=$(count_runs "$store" done)
   if [[ $target == job ]]; then
     kill -"$signal" "$JOB_PID"
   else
@@ -35,12 +36,12 @@ interrupt() {  # ranks, signal, target (job | ranks), runs done before the signa
     { cat signal.log; fail "SIG$signal to $target of $ranks rank(s): exit $code, expected $expected"; }
   grep -q "campaign 'engine_long' interrupted: every running run is checkpointed" signal.log ||
     { cat signal.log; fail "no interruption message"; }
-  [[ ! -f signalled.h5.lock ]] || fail "a cleanly stopped campaign must release its lock"
+  [[ ! -f $store.lock ]] || fail "a cleanly stopped campaign must release its lock"
   local done_after
-  done_after=$(count_runs signalled.h5 done)
+  done_after=$(count_runs "$store" done)
   [[ $done_after -ge $done_before ]] || fail "runs stored before the signal were lost"
-  [[ $(count_runs signalled.h5 running) == 0 ]] || fail "runs left 'running' after a clean stop"
-  compgen -G "signalled.h5.checkpoints/*.h5" >/dev/null || [[ $done_after == 5 ]] ||
+  [[ $(count_runs "$store" running) == 0 ]] || fail "runs left 'running' after a clean stop"
+  compgen -G "$store.checkpoints/*.h5" >/dev/null || [[ $done_after == 5 ]] ||
     fail "no checkpoint of the interrupted runs"
   echo "SIG$signal to $target of $ranks rank(s): exit $code, $done_after runs done, checkpoints kept"
 }
@@ -51,10 +52,15 @@ interrupt 3 TERM ranks 1
 export OMPI_MCA_odls_base_sigkill_timeout=2
 interrupt 3 TERM job 1 1
 unset OMPI_MCA_odls_base_sigkill_timeout
+# The serial job on a store of its own: after four interruptions the first store has too little
+# work left for a fifth signal to find a run in flight.
+store=serial.h5
 interrupt 1 TERM job 1
 interrupt 1 INT job 1
-run_ranks 2 "$campaign" --store signalled.h5 >resume.log 2>&1 || { cat resume.log; fail "resume"; }
-store_check signalled.h5 counts done=5 failed=0 pending=0 running=0
-store_check signalled.h5 complete-series
-compare_results reference.h5 signalled.h5
+for store in signalled.h5 serial.h5; do
+  run_ranks 2 "$campaign" --store "$store" >resume.log 2>&1 || { cat resume.log; fail "resume"; }
+  store_check "$store" counts done=5 failed=0 pending=0 running=0
+  store_check "$store" complete-series
+  compare_results reference.h5 "$store"
+done
 echo "PASS"
