@@ -24,6 +24,8 @@ inline constexpr const char* relaxed = "/results/relaxed";
 inline constexpr const char* final_state = "/results/final";
 inline constexpr const char* provenance = "/provenance";
 inline constexpr const char* provenance_runs = "/provenance/runs";
+// Attribute of /provenance: the git commit of the build that created the store.
+inline constexpr const char* git_commit_attribute = "git_commit";
 
 // Attributes of /campaign: the validated material [SI units] and protocol, so that a reader
 // needs no YAML parser. Stores written before they existed hold only /campaign/yaml.

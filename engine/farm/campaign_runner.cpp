@@ -89,22 +89,27 @@ CampaignComparison compare_with_store(const Store& store, const Campaign& campai
                              allow_unstable_time_step);
 }
 
-// Refuses to continue a store written by another build unless asked to; says so if asked.
-void check_build(const Store& stored, bool allow_other_build) {
-  const std::string refusal = other_build_refusal(stored.path(), store_build_commit(stored.file()));
+// Refuses to continue a store written by `store_commit` if that is another build, unless asked
+// to; says so if asked.
+void check_build(const std::string& store_path, const std::string& store_commit,
+                 bool allow_other_build) {
+  const std::string refusal = other_build_refusal(store_path, store_commit);
   if (refusal.empty()) return;
   if (!allow_other_build) throw OtherBuildStore(refusal);
   spdlog::warn("continuing with another build (--allow-other-build): {}", refusal);
 }
 
+// Create, resume or extend; `previous_commit` is set to the commit of the build that wrote an
+// existing store.
 StorePlan decide(const std::string& store_path, const Campaign& campaign,
-                 const CampaignRunOptions& options) {
+                 const CampaignRunOptions& options, std::string& previous_commit) {
   if (!std::filesystem::exists(store_path)) return StorePlan::create;
   const Store stored = Store::open_serial(store_path);
   const CampaignComparison comparison =
       compare_with_store(stored, campaign, options.allow_unstable_time_step);
+  previous_commit = store_build_commit(stored.file());
   if (comparison.relation != CampaignRelation::foreign)
-    check_build(stored, options.allow_other_build);
+    check_build(store_path, previous_commit, options.allow_other_build);
   switch (comparison.relation) {
     case CampaignRelation::same:
       spdlog::info("resuming the campaign '{}' in {}", campaign.name, store_path);
@@ -187,11 +192,8 @@ CampaignRunResult run_campaign(const CampaignRunOptions& options, MPI_Comm world
 
   int how = 0;
   std::string previous_commit;  // of the build that wrote the store, if it exists
-  on_root(communicator, [&] {
-    how = static_cast<int>(decide(store_path, campaign, options));
-    if (static_cast<StorePlan>(how) != StorePlan::create)
-      previous_commit = store_build_commit(Store::open_serial(store_path).file());
-  });
+  on_root(communicator,
+          [&] { how = static_cast<int>(decide(store_path, campaign, options, previous_commit)); });
   communicator.broadcast(how);
   communicator.broadcast(previous_commit);
   if (static_cast<StorePlan>(how) != StorePlan::resume) {

@@ -11,7 +11,6 @@
 namespace orowan::engine {
 
 namespace {
-constexpr const char* commit_attribute = "git_commit";
 constexpr const char* continued_attribute = "continued_by";
 }  // namespace
 
@@ -21,8 +20,8 @@ std::string this_build_commit() {
 
 std::string store_build_commit(const hdf5::File& file) {
   const hdf5::Group provenance = hdf5::Group::open(file, store_layout::provenance);
-  if (!hdf5::has_attribute(provenance, commit_attribute)) return {};
-  return hdf5::read_string_attribute(provenance, commit_attribute);
+  if (!hdf5::has_attribute(provenance, store_layout::git_commit_attribute)) return {};
+  return hdf5::read_string_attribute(provenance, store_layout::git_commit_attribute);
 }
 
 std::string other_build_refusal(const std::string& store_path, const std::string& store_commit) {

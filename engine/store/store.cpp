@@ -127,7 +127,7 @@ Store Store::create(MPI_Comm communicator, const std::string& path, const Campai
 
   const hdf5::Group provenance = hdf5::Group::create(file, layout::provenance);
   hdf5::write_attribute(provenance, "program_version", std::string(OROWAN_VERSION));
-  hdf5::write_attribute(provenance, "git_commit", std::string(OROWAN_GIT_COMMIT));
+  hdf5::write_attribute(provenance, layout::git_commit_attribute, std::string(OROWAN_GIT_COMMIT));
   hdf5::write_attribute(provenance, "build_type", std::string(OROWAN_BUILD_TYPE));
   hdf5::write_attribute(provenance, "compiler", std::string(OROWAN_COMPILER));
   hdf5::write_attribute(provenance, "hdf5_version", hdf5_version());
