@@ -1,24 +1,34 @@
-// `orowan simulate`: one relaxation and one shear run of the bicrystal, without MPI or a
-// campaign. Prints the steady stress ratio (and, with --energy-balance, the energy balance of the
-// shear run, kernel/energy_balance.hpp) and writes the recorded series to an HDF5 file:
-//   /series/<observable>   1-D float64, one entry per record (observables.hpp names)
-//   /final/<field>         x, y, vx, vy, omega, contacts of the final configuration
-//   attributes of /        the parameters (N_x, N_y, alpha, e, mu_p, shear_rate, dt, steps)
+// `orowan simulate`: one relaxation and one shear run of the bicrystal, as a campaign of one
+// grid point. The options are the campaign file's keys (docs/campaigns.md), so a run tried here
+// is written into a campaign by copying its values; the command writes that campaign itself and
+// runs it through the same engine as `orowan run` (validation, run driver, checkpoints, store),
+// into a one-run store (-o) that `orowan status`, `orowan reduce` and `orowan export` read.
+// It then prints the steady stress ratio (and, when asked, the energy balance of the shear run
+// and the time per phase of the step).
+//
+// Running the same command again finds the store complete and prints its results without
+// computing; an interrupted one (Ctrl-C) resumes from its checkpoint. A store that holds
+// other parameters is never overwritten: choose another -o.
 
 #include <spdlog/spdlog.h>
 
-#include <algorithm>
-#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
+#include "app/campaign_job.hpp"
 #include "app/commands.hpp"
+#include "app/logging.hpp"
 #include "app/parameter_validators.hpp"
-#include "app/output_location.hpp"
-#include "engine/store/recorded_series.hpp"
-#include "hdf5/dataset.hpp"
-#include "hdf5/file.hpp"
-#include "kernel/observables.hpp"
-#include "kernel/simulation.hpp"
+#include "engine/campaign/campaign.hpp"
+#include "engine/campaign/campaign_compatibility.hpp"
+#include "engine/store/store.hpp"
+#include "kernel/energy_balance.hpp"
+#include "kernel/phase_timers.hpp"
+#include "kernel/scene.hpp"
 #include "stats/bulk_friction.hpp"
 #include "stats/steady_value.hpp"
 
@@ -26,11 +36,12 @@ namespace orowan::app {
 namespace {
 
 struct SimulateOptions {
-  kernel::Scene scene;
+  kernel::Scene scene;  // material, size, alpha, restitution, time step
   kernel::ShearSettings shear;
   long relaxation_steps = 100000;
   long shear_steps = 100000;
   long record_interval = 100;
+  long checkpoint_interval = 0;  // 0: a tenth of the longer run
   double steady_fraction = 0.2;
   bool allow_unstable_time_step = false;
   bool energy_balance = false;
@@ -38,44 +49,47 @@ struct SimulateOptions {
   std::string output = "simulate.h5";
 };
 
-// The recorded series, in the store's names and order (engine/store/recorded_series.hpp).
-using engine::RecordedSeries;
-
-const std::vector<double>& column(const RecordedSeries& series, std::string_view name) {
-  const auto& names = store_layout::observables;
-  const auto found = std::find(names.begin(), names.end(), name);
-  return series.columns[static_cast<std::size_t>(found - names.begin())];
+// A YAML single-quoted scalar (quotes doubled), so that any path stays one string.
+std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (const char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
 }
 
-void write_output(const SimulateOptions& options, const kernel::Simulation& simulation,
-                  const RecordedSeries& series) {
-  const hdf5::File file = hdf5::File::create(options.output, hdf5::serial_file_access());
+// The campaign of one grid point that the options describe. "{}" prints a double in its
+// shortest form that reads back to the same value, so the campaign holds exactly the options.
+std::string campaign_text(const SimulateOptions& options) {
   const kernel::Scene& scene = options.scene;
-  hdf5::write_attribute(file, "N_x", std::int64_t{scene.shape.cells_x});
-  hdf5::write_attribute(file, "N_y", std::int64_t{scene.shape.rows});
-  hdf5::write_attribute(file, "alpha", scene.shape.alpha);
-  hdf5::write_attribute(file, "restitution", scene.restitution);
-  hdf5::write_attribute(file, "friction", options.shear.friction);
-  hdf5::write_attribute(file, "shear_rate", options.shear.shear_rate);
-  hdf5::write_attribute(file, "time_step", scene.time_step);
-  hdf5::write_attribute(file, "relaxation_steps", std::int64_t{options.relaxation_steps});
-  hdf5::write_attribute(file, "shear_steps", std::int64_t{options.shear_steps});
-  hdf5::write_attribute(file, "record_interval", std::int64_t{options.record_interval});
-  const hdf5::Group series_group = hdf5::Group::create(file, "series");
-  for (std::size_t k = 0; k < engine::observable_count; ++k) {
-    hdf5::write_vector<double>(series_group, std::string(store_layout::observables[k]),
-                               series.columns[k]);
-  }
-  const hdf5::Group final_group = hdf5::Group::create(file, "final");
-  const kernel::Particles& p = simulation.particles();
-  hdf5::write_vector<double>(final_group, "x", p.x);
-  hdf5::write_vector<double>(final_group, "y", p.y);
-  hdf5::write_vector<double>(final_group, "vx", p.vx);
-  hdf5::write_vector<double>(final_group, "vy", p.vy);
-  hdf5::write_vector<double>(final_group, "omega", p.omega);
-  const std::vector<int> contacts = simulation.contact_numbers();
-  hdf5::write_vector<std::int32_t>(final_group, "contacts",
-                                   std::vector<std::int32_t>(contacts.begin(), contacts.end()));
+  const kernel::Material& material = scene.material;
+  const long checkpoint_interval =
+      options.checkpoint_interval > 0
+          ? options.checkpoint_interval
+          : std::max(1L, (std::max(options.relaxation_steps, options.shear_steps) + 9) / 10);
+  return fmt::format(
+      "# written by `orowan simulate`\n"
+      "name: simulate\n"
+      "store: {}\n"
+      "material:\n"
+      "  density: {}\n"
+      "  diameter: {}\n"
+      "  youngs_modulus: {}\n"
+      "  poisson_ratio: {}\n"
+      "time_step: {}\n"
+      "protocol:\n"
+      "  relaxation_steps: {}\n"
+      "  shear_steps: {}\n"
+      "  record_interval: {}\n"
+      "  checkpoint_interval: {}\n"
+      "grid:\n"
+      "  sizes: [[{}, {}]]\n"
+      "  alpha: [{}]\n"
+      "  shear_rate: [{}]\n"
+      "  friction: [{}]\n"
+      "  restitution: [{}]\n",
+      quoted(options.output), material.density, material.diameter, material.youngs_modulus,
+      material.poisson_ratio, scene.time_step, options.relaxation_steps, options.shear_steps,
+      options.record_interval, checkpoint_interval, scene.shape.cells_x, scene.shape.rows,
+      scene.shape.alpha, options.shear.shear_rate, options.shear.friction, scene.restitution);
 }
 
 // The energy balance of the shear run, W_wall = dK + dU_n + dU_t + D_n + D_t + residual.
@@ -98,81 +112,132 @@ void print_energy_balance(const kernel::EnergyBalance& b) {
 }
 
 // Time per phase of the step over both runs and its share of the total (kernel/phase_timers.hpp).
-void print_phase_times(const kernel::PhaseTimers& timers) {
-  const double total = timers.total();
+void print_phase_times(const std::array<double, kernel::step_phase_count>& seconds) {
+  double total = 0.0;
+  for (const double s : seconds) total += s;
   fmt::print("time per phase of the step (relaxation and shear):\n");
   fmt::print("  {:<16} {:>10} {:>7}\n", "phase", "time [s]", "share");
-  for (std::size_t k = 0; k < timers.seconds.size(); ++k) {
-    const double share = total > 0.0 ? 100.0 * timers.seconds[k] / total : 0.0;
-    fmt::print("  {:<16} {:>10.3f} {:>6.1f}%\n", kernel::step_phase_names[k], timers.seconds[k],
-               share);
+  for (std::size_t k = 0; k < seconds.size(); ++k) {
+    const double share = total > 0.0 ? 100.0 * seconds[k] / total : 0.0;
+    fmt::print("  {:<16} {:>10.3f} {:>6.1f}%\n", kernel::step_phase_names[k], seconds[k], share);
   }
   fmt::print("  {:<16} {:>10.3f} {:>6.1f}%\n", "total", total, 100.0);
 }
 
-int simulate(const SimulateOptions& options) {
-  kernel::validate(options.scene, options.allow_unstable_time_step);
-  kernel::validate(options.shear);
-  kernel::validate_step_count("relaxation_steps", options.relaxation_steps);
-  kernel::validate_step_count("shear_steps", options.shear_steps);
-  // Before the simulation, not after it: a bad -o would otherwise cost the whole run.
-  if (const auto reason = unwritable_file_reason(options.output)) {
-    spdlog::error("-o/--output {}: cannot write the time series there: {}", options.output,
-                  *reason);
-    return bad_input;
-  }
-  const auto clock_start = std::chrono::steady_clock::now();
+// What the runs of this job measured besides their results (handed on by the serial farm).
+struct Measured {
+  std::optional<kernel::EnergyBalance> energy_balance;
+  std::array<double, kernel::step_phase_count> phase_seconds{};
+  int timed_runs = 0;
+};
 
-  kernel::Simulation simulation(options.scene);
-  if (options.profile) simulation.enable_phase_timers(true);
-  spdlog::info("relaxing ({}, {}), alpha {}, e {}: {} particles, {} steps",
-               options.scene.shape.cells_x, options.scene.shape.rows, options.scene.shape.alpha,
-               options.scene.restitution, simulation.particles().size(), options.relaxation_steps);
-  simulation.start_relaxation();
-  simulation.advance(options.relaxation_steps);
-  if (simulation.failure()) {
-    spdlog::error("relaxation failed at step {}: {}", simulation.failure()->step,
-                  simulation.failure()->reason);
+// Reads the finished one-run store and prints its result. Exit code: done, or internal_error
+// when a run failed (the store says why).
+int print_results(const SimulateOptions& options, const Measured& measured) {
+  const engine::Store store = engine::Store::open_serial(options.output);
+  const std::vector<engine::RunRecord> records = store.runs().records();
+  const char* const kinds[] = {"relaxation", "shear run"};
+  for (std::size_t run = 0; run < records.size(); ++run) {
+    if (records[run].status != engine::RunStatus::failed) continue;
+    spdlog::error("{} failed at step {}: {} (store {})", kinds[std::min<std::size_t>(run, 1)],
+                  records[run].failure_step, records[run].failure_reason, options.output);
     return internal_error;
   }
-  spdlog::info("shearing at rate {} /s with mu_p = {}: {} steps", options.shear.shear_rate,
-               options.shear.friction, options.shear_steps);
-  simulation.start_shear(options.shear);
-  if (options.energy_balance) simulation.enable_energy_balance(true);
-  RecordedSeries series;
-  simulation.advance(options.shear_steps, options.record_interval,
-                     [&](const kernel::Observables& o) { series.append(o); });
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
-  write_output(options, simulation, series);
-  if (options.energy_balance) print_energy_balance(simulation.energy_balance());
-  if (options.profile) print_phase_times(simulation.phase_timers());
-  if (simulation.failure()) {
-    spdlog::error("shear failed at step {}: {}", simulation.failure()->step,
-                  simulation.failure()->reason);
-    return internal_error;
+  if (options.energy_balance) {
+    if (measured.energy_balance) {
+      print_energy_balance(*measured.energy_balance);
+    } else {
+      spdlog::warn(
+          "no energy balance: the shear run was not computed by this command (the "
+          "store {} was already complete)",
+          options.output);
+    }
   }
-  const double particle_steps = static_cast<double>(simulation.particles().size()) *
-                                static_cast<double>(options.relaxation_steps + options.shear_steps);
-  spdlog::info("{:.3g} particle-steps in {:.1f} s: {:.3g} particle-steps/s", particle_steps,
-               seconds, particle_steps / seconds);
+  if (options.profile && measured.timed_runs > 0) print_phase_times(measured.phase_seconds);
+
+  const std::size_t shear_row = 0;  // the only shear run
+  const engine::RecordedSeries series =
+      store.series().read(shear_row, static_cast<std::size_t>(records.back().series_length));
   if (series.size() < 2) {
     spdlog::warn("fewer than 2 records: no steady stress ratio (record_interval {})",
                  options.record_interval);
     return done;
   }
-  const stats::SteadyValue stress_ratio = stats::steady_bulk_friction(
-      column(series, "sigma_xy"), column(series, "sigma_yy"), options.steady_fraction);
-  const stats::SteadyValue normal_stress =
-      stats::steady_value(column(series, "sigma_yy"), options.steady_fraction);
+  const auto& sigma_xy = series.column("sigma_xy");
+  const auto& sigma_yy = series.column("sigma_yy");
+  const stats::SteadyValue stress_ratio =
+      stats::steady_bulk_friction(sigma_xy, sigma_yy, options.steady_fraction);
+  const stats::SteadyValue normal_stress = stats::steady_value(sigma_yy, options.steady_fraction);
   fmt::print("stress ratio mu_b = {:.5g} +- {:.2g}{} (final {:.0f}% of {} records)\n",
              stress_ratio.mean, stress_ratio.error,
              stress_ratio.reliable ? "" : " (series too short for a reliable error)",
              100 * options.steady_fraction, series.size());
   fmt::print("normal stress sigma_yy = {:.6g} +- {:.2g} Pa\n", normal_stress.mean,
              normal_stress.error);
-  fmt::print("time series written to {}\n", options.output);
+  fmt::print("store {} (orowan status / reduce / export read it)\n", options.output);
   return done;
+}
+
+// An existing -o that holds a simulation of other parameters: refused with the option's name
+// (the engine's refusal speaks of campaign files). Anything else is left to the job: a store of
+// the same parameters resumes or is read, a file that is no store is refused there.
+std::optional<std::string> other_parameters_in(const SimulateOptions& options,
+                                               const std::string& text) {
+  if (!std::filesystem::exists(options.output)) return std::nullopt;
+  try {
+    const engine::Campaign requested =
+        engine::parse_campaign(text, "orowan simulate", options.allow_unstable_time_step);
+    const engine::Store stored = engine::Store::open_serial(options.output);
+    const engine::CampaignComparison comparison =
+        engine::compare_with_stored(stored.campaign_yaml(), options.output + ":/campaign/yaml",
+                                    requested, options.allow_unstable_time_step);
+    if (comparison.relation == engine::CampaignRelation::same) return std::nullopt;
+    return comparison.reason;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+int simulate(const SimulateOptions& options) {
+  const std::string text = campaign_text(options);
+  if (const auto difference = other_parameters_in(options, text)) {
+    log_input_error("-o/--output",
+                    fmt::format("{} holds a simulation of other parameters ({}); it is left as it "
+                                "is: choose another -o",
+                                options.output, *difference));
+    return bad_input;
+  }
+  auto measured = std::make_shared<Measured>();
+  engine::CampaignRunOptions job;
+  job.campaign_path = "orowan simulate";
+  job.campaign_text = text;
+  job.store_path = options.output;
+  job.allow_unstable_time_step = options.allow_unstable_time_step;
+  job.instruments = {.phase_timers = options.profile, .energy_balance = options.energy_balance};
+  job.run_ended = [measured](const engine::RunReport& report) {
+    if (report.energy_balance) measured->energy_balance = report.energy_balance;
+    if (!std::isnan(report.provenance.phase_seconds[0])) {
+      for (std::size_t k = 0; k < kernel::step_phase_count; ++k)
+        measured->phase_seconds[k] += report.provenance.phase_seconds[k];
+      ++measured->timed_runs;
+    }
+  };
+  const int code = run_campaign_job(
+      job, {.store_option = "-o/--output", .generated_campaign = "orowan simulate"});
+  if (code != done) return code;
+  return print_results(options, *measured);
+}
+
+// Adds `--<key>` (the campaign file's key, e.g. --shear_rate) and its dashed spelling
+// (--shear-rate) for `value`.
+template <class T>
+CLI::Option* add_key(CLI::App& command, const std::string& key, T& value,
+                     const std::string& description) {
+  std::string names = "--" + key;
+  std::string dashed = key;
+  for (char& c : dashed) c = c == '_' ? '-' : c;
+  if (dashed != key) names += ",--" + dashed;
+  return command.add_option(names, value, description)->capture_default_str();
 }
 
 }  // namespace
@@ -180,41 +245,54 @@ int simulate(const SimulateOptions& options) {
 void add_simulate_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<SimulateOptions>();
   CLI::App* command = app.add_subcommand(
-      "simulate", "One relaxation and one shear run of the bicrystal (no MPI, no campaign).");
+      "simulate",
+      "One relaxation and one shear run of the bicrystal, as a campaign of one grid point (the "
+      "options are the campaign file's keys; no mpirun needed). Writes a one-run store (-o) "
+      "that status, reduce and export read, and prints the steady stress ratio mu_b.");
   kernel::Scene& scene = options->scene;
-  command->add_option("--cells-x", scene.shape.cells_x, "N_x, columns of the lower half")
-      ->check(in_range(kernel::parameter::cells_x))
-      ->capture_default_str();
-  command->add_option("--rows", scene.shape.rows, "N_y, mobile rows (even)")
-      ->check(in_range(kernel::parameter::rows))
-      ->capture_default_str();
-  command->add_option("--alpha", scene.shape.alpha, "overlap of neighbours in units of d")
-      ->check(in_range(kernel::parameter::alpha))
-      ->capture_default_str();
-  command->add_option("--restitution,-e", scene.restitution, "nominal restitution e (tsuji)")
-      ->check(in_range(kernel::parameter::restitution))
-      ->capture_default_str();
-  command->add_option("--friction,--mu-p", options->shear.friction, "particle friction mu_p")
-      ->check(in_range(kernel::parameter::friction))
-      ->capture_default_str();
-  command->add_option("--shear-rate", options->shear.shear_rate, "shear rate [1/s]")
-      ->check(in_range(kernel::parameter::shear_rate))
-      ->capture_default_str();
-  command->add_option("--time-step,--dt", scene.time_step, "time step [s]")
-      ->check(in_range(kernel::parameter::time_step))
-      ->capture_default_str();
-  command->add_option("--relaxation-steps", options->relaxation_steps)
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  command->add_option("--shear-steps", options->shear_steps)
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  command->add_option("--record-interval", options->record_interval, "steps between records")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  kernel::Material& material = scene.material;
+  // grid:
+  add_key(*command, "N_x", scene.shape.cells_x,
+          "grid.sizes [N_x, N_y]: columns of the lower half-crystal")
+      ->check(in_range(kernel::parameter::cells_x));
+  add_key(*command, "N_y", scene.shape.rows, "grid.sizes [N_x, N_y]: mobile rows (even)")
+      ->check(in_range(kernel::parameter::rows));
+  add_key(*command, "alpha", scene.shape.alpha,
+          "grid.alpha: overlap of nearest neighbours in units of d")
+      ->check(in_range(kernel::parameter::alpha));
+  add_key(*command, "shear_rate", options->shear.shear_rate, "grid.shear_rate [1/s]")
+      ->check(in_range(kernel::parameter::shear_rate));
+  add_key(*command, "friction", options->shear.friction, "grid.friction: particle friction mu_p")
+      ->check(in_range(kernel::parameter::friction));
+  add_key(*command, "restitution", scene.restitution,
+          "grid.restitution: nominal restitution e of the tsuji damping")
+      ->check(in_range(kernel::parameter::restitution));
+  // material: and time_step:
+  add_key(*command, "density", material.density, "material.density rho [kg/m^3]")
+      ->check(in_range(kernel::parameter::density));
+  add_key(*command, "diameter", material.diameter, "material.diameter d [m]")
+      ->check(in_range(kernel::parameter::diameter));
+  add_key(*command, "youngs_modulus", material.youngs_modulus, "material.youngs_modulus E [Pa]")
+      ->check(in_range(kernel::parameter::youngs_modulus));
+  add_key(*command, "poisson_ratio", material.poisson_ratio, "material.poisson_ratio nu")
+      ->check(in_range(kernel::parameter::poisson_ratio));
+  add_key(*command, "time_step", scene.time_step,
+          "time_step dt [s], at most the stability bound (docs/campaigns.md)")
+      ->check(in_range(kernel::parameter::time_step));
+  // protocol:
+  add_key(*command, "relaxation_steps", options->relaxation_steps,
+          "protocol.relaxation_steps: steps of the relaxation (mu_p = 0), >= 1");
+  add_key(*command, "shear_steps", options->shear_steps,
+          "protocol.shear_steps: steps of the shear run, >= 1");
+  add_key(*command, "record_interval", options->record_interval,
+          "protocol.record_interval: steps between records, 1 ... shear_steps");
+  add_key(*command, "checkpoint_interval", options->checkpoint_interval,
+          "protocol.checkpoint_interval: steps between checkpoints (and progress lines); 0: a "
+          "tenth of the longer run");
+  // What simulate adds to a campaign:
   command
-      ->add_option("--steady-fraction", options->steady_fraction,
-                   "final fraction of the series averaged for mu_b")
+      ->add_option("--steady_fraction,--steady-fraction", options->steady_fraction,
+                   "final fraction of the series averaged for the printed mu_b")
       ->check(CLI::Range(0.01, 1.0))
       ->capture_default_str();
   command->add_flag("--allow-unstable-time-step", options->allow_unstable_time_step,
@@ -225,17 +303,14 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
                     "energy changes, dissipation; costs extra time) and print it at the end");
   command->add_flag("--profile", options->profile,
                     "time the phases of the step (kick and drift, wall, neighbours, forces, "
-                    "energy balance, measure) and print the time and share of each at the end");
-  command->add_option("--output,-o", options->output, "HDF5 file for the time series")
+                    "energy balance, measure), print the time and share of each at the end and "
+                    "keep them in the store's /provenance/runs/seconds_<phase>");
+  command
+      ->add_option("--output,-o", options->output,
+                   "the one-run HDF5 store to write (an existing store of the same parameters "
+                   "is resumed or read, one of others is refused)")
       ->capture_default_str();
-  command->callback([options, &exit_code] {
-    try {
-      exit_code = simulate(*options);
-    } catch (const std::invalid_argument& error) {
-      spdlog::error("{}", error.what());
-      exit_code = bad_input;
-    }
-  });
+  command->callback([options, &exit_code] { exit_code = simulate(*options); });
 }
 
 }  // namespace orowan::app

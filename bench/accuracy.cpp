@@ -30,6 +30,7 @@
 #include "bench/accuracy_plan.hpp"
 #include "bench/accuracy_report.hpp"
 #include "bench/accuracy_statistics.hpp"
+#include "engine/farm/run_driver.hpp"
 #include "kernel/simulation.hpp"
 #include "support/child_process.hpp"
 
@@ -40,9 +41,9 @@ using orowan::bench::AccuracyRow;
 using orowan::bench::KernelPath;
 using orowan::bench::RunLengthCase;
 using orowan::bench::ShearCase;
-using orowan::bench::ShearSeries;
 using orowan::kernel::Observables;
 using orowan::kernel::Simulation;
+using orowan::store::RecordedSeries;
 
 struct Options {
   double scale = 1.0;
@@ -63,7 +64,7 @@ double thread_cpu_seconds() {
 
 struct ShearRun {
   AccuracyRow row;
-  ShearSeries series;
+  RecordedSeries series;
 };
 
 // Shears the relaxed crystal at m dt_0 to `strain` along `path`.
@@ -86,20 +87,14 @@ ShearRun run_shear(const AccuracyPlan& plan, const Simulation& relaxed, const Ke
       orowan::bench::record_interval(plan, shear_case.shear_rate, scene.time_step);
   const long steps =
       orowan::bench::shear_steps(plan, shear_case.shear_rate, scene.time_step, strain);
-  ShearSeries& series = run.series;
+  RecordedSeries& series = run.series;
   const auto records = static_cast<std::size_t>(steps / row.record_interval);
-  for (std::vector<double>* column :
-       {&series.strain, &series.sigma_yy, &series.sigma_xy, &series.coordination_deficit})
-    column->reserve(records);
+  for (std::vector<double>& column : series.columns) column.reserve(records);
 
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = thread_cpu_seconds();
-  simulation.advance(steps, row.record_interval, [&series](const Observables& o) {
-    series.strain.push_back(o.strain);
-    series.sigma_yy.push_back(o.sigma_yy);
-    series.sigma_xy.push_back(o.sigma_xy);
-    series.coordination_deficit.push_back(o.coordination_deficit);
-  });
+  orowan::engine::drive_run(simulation, {.steps = steps, .record_interval = row.record_interval},
+                            &series);
   row.cpu_seconds = thread_cpu_seconds() - cpu_start;
   row.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -141,7 +136,7 @@ void derive_report_columns(const AccuracyPlan& plan, std::vector<ShearRun>& runs
     if (row.failure) continue;
     row.records = orowan::bench::records_up_to(run.series, plan.sweep_strain);
     if (row.records < 4) continue;
-    row.run_strain = run.series.strain[row.records - 1];
+    row.run_strain = run.series.strain()[row.records - 1];
     row.steady = orowan::bench::steady_values(run.series, row.records, plan.steady_fraction);
   }
   for (ShearRun& run : runs) {
@@ -286,7 +281,7 @@ int report(const Options& options) {
   orowan::bench::write_run_length_csv((directory / "accuracy_run_length.csv").string(), run_length);
   orowan::bench::write_exponents_csv((directory / "accuracy_exponents.csv").string(), plan,
                                      run_length);
-  std::vector<std::pair<ShearCase, const ShearSeries*>> default_series;
+  std::vector<std::pair<ShearCase, const RecordedSeries*>> default_series;
   for (const ShearRun& run : runs) {
     if (run.row.path == paths.front().name && run.row.multiplier == plan.default_multiplier)
       default_series.emplace_back(run.row.shear_case, &run.series);

@@ -290,17 +290,17 @@ inline void write_exponents_csv(const std::string& path, const AccuracyPlan& pla
 // One line per record of each series: strain, instantaneous -sigma_xy/sigma_yy, sigma_yy,
 // N(6-Z).
 inline void write_series_csv(const std::string& path,
-                             const std::vector<std::pair<ShearCase, const ShearSeries*>>& runs) {
+                             const std::vector<std::pair<ShearCase, const RecordedSeries*>>& runs) {
   std::ofstream file = detail::open_csv(path);
   file << "shear_rate,friction,strain,stress_ratio,sigma_yy,coordination_deficit\n";
   using detail::csv_number;
   for (const auto& [c, series] : runs) {
     for (std::size_t t = 0; t < series->size(); ++t) {
       file << csv_number(c.shear_rate) << ',' << csv_number(c.friction) << ','
-           << csv_number(series->strain[t]) << ','
-           << csv_number(stats::bulk_friction(series->sigma_xy[t], series->sigma_yy[t])) << ','
-           << csv_number(series->sigma_yy[t]) << ',' << csv_number(series->coordination_deficit[t])
-           << '\n';
+           << csv_number(series->strain()[t]) << ','
+           << csv_number(stats::bulk_friction(series->sigma_xy()[t], series->sigma_yy()[t])) << ','
+           << csv_number(series->sigma_yy()[t]) << ','
+           << csv_number(series->coordination_deficit()[t]) << '\n';
     }
   }
 }

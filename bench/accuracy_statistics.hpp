@@ -4,7 +4,7 @@
 // mu_b falls with the length of the run.
 //
 // Steady values and their block-averaged errors are those of the reducer
-// (reduce/steady_value.hpp): mean over the final fraction of the recorded series,
+// (stats/steady_value.hpp): mean over the final fraction of the recorded series,
 // mu_b = -<sigma_xy>/<sigma_yy> with the delta-method error of the ratio.
 
 #include <Eigen/Dense>
@@ -14,21 +14,14 @@
 #include <span>
 #include <vector>
 
-#include "stats/linear_least_squares.hpp"
 #include "stats/bulk_friction.hpp"
+#include "stats/linear_least_squares.hpp"
 #include "stats/steady_value.hpp"
+#include "store/recorded_series.hpp"
 
 namespace orowan::bench {
 
-// The recorded series of one shear run (one entry per record).
-struct ShearSeries {
-  std::vector<double> strain;
-  std::vector<double> sigma_yy;              // [Pa]
-  std::vector<double> sigma_xy;              // [Pa]: mu_b = -<sigma_xy> / <sigma_yy>
-  std::vector<double> coordination_deficit;  // N (6 - Z)
-
-  std::size_t size() const { return strain.size(); }
-};
+using store::RecordedSeries;  // the recorded series of one shear run
 
 struct SteadyValues {
   stats::SteadyValue stress_ratio;  // mu_b
@@ -40,28 +33,29 @@ struct SteadyValues {
 
 // Number of leading records with strain <= `strain` (a run's first `strain`; records of a
 // longer run at the same spacing, so its prefix is the run a shorter one would have recorded).
-inline std::size_t records_up_to(const ShearSeries& series, double strain) {
+inline std::size_t records_up_to(const RecordedSeries& series, double strain) {
   std::size_t count = 0;
-  while (count < series.size() && series.strain[count] <= strain * (1.0 + 1e-9)) ++count;
+  while (count < series.size() && series.strain()[count] <= strain * (1.0 + 1e-9)) ++count;
   return count;
 }
 
 // Steady values over the final `fraction` of the first `records` records (at least 2).
-inline SteadyValues steady_values(const ShearSeries& series, std::size_t records, double fraction) {
+inline SteadyValues steady_values(const RecordedSeries& series, std::size_t records,
+                                  double fraction) {
   const auto first = [records](const std::vector<double>& values) {
     return std::span<const double>(values.data(), records);
   };
   SteadyValues values;
   values.stress_ratio =
-      stats::steady_bulk_friction(first(series.sigma_xy), first(series.sigma_yy), fraction);
-  values.sigma_yy = stats::steady_value(first(series.sigma_yy), fraction);
-  values.coordination_deficit = stats::steady_value(first(series.coordination_deficit), fraction);
+      stats::steady_bulk_friction(first(series.sigma_xy()), first(series.sigma_yy()), fraction);
+  values.sigma_yy = stats::steady_value(first(series.sigma_yy()), fraction);
+  values.coordination_deficit = stats::steady_value(first(series.coordination_deficit()), fraction);
   const std::size_t begin = stats::steady_window_begin(records, fraction);
   values.window_records = records - begin;
   // The window averages records begin .. records-1, each standing for the strain since the
   // one before it.
-  const double before = begin > 0 ? series.strain[begin - 1] : 0.0;
-  values.window_strain = series.strain[records - 1] - before;
+  const double before = begin > 0 ? series.strain()[begin - 1] : 0.0;
+  values.window_strain = series.strain()[records - 1] - before;
   return values;
 }
 
@@ -139,18 +133,18 @@ struct RunLengthPoint {
 // The first L, L/2, ..., L/2^halvings of a run (L its last recorded strain), each with the
 // final-window steady values at every fraction of `fractions`. Prefixes with fewer than 4
 // records are skipped.
-inline std::vector<RunLengthPoint> run_length_study(const ShearSeries& series, int halvings,
+inline std::vector<RunLengthPoint> run_length_study(const RecordedSeries& series, int halvings,
                                                     std::span<const double> fractions) {
   std::vector<RunLengthPoint> points;
   if (series.size() < 4) return points;
-  const double full = series.strain.back();
+  const double full = series.strain().back();
   for (int k = halvings; k >= 0; --k) {
     const double strain = full / std::pow(2.0, k);
     const std::size_t records = records_up_to(series, strain);
     if (records < 4) continue;
     for (const double fraction : fractions)
       points.push_back(
-          {series.strain[records - 1], fraction, steady_values(series, records, fraction)});
+          {series.strain()[records - 1], fraction, steady_values(series, records, fraction)});
   }
   return points;
 }

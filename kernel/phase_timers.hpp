@@ -24,6 +24,10 @@ enum class StepPhase : std::size_t {
 
 inline constexpr std::array<std::string_view, static_cast<std::size_t>(StepPhase::count)>
     step_phase_names{"kick and drift", "wall", "neighbours", "forces", "energy balance", "measure"};
+// The same phases as identifiers (the store's /provenance/runs/seconds_<key> columns).
+inline constexpr std::array<std::string_view, static_cast<std::size_t>(StepPhase::count)>
+    step_phase_keys{"kick_and_drift", "wall", "neighbours", "forces", "energy_balance", "measure"};
+inline constexpr std::size_t step_phase_count = static_cast<std::size_t>(StepPhase::count);
 
 struct PhaseTimers {
   bool enabled = false;

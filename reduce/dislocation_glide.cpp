@@ -8,20 +8,20 @@
 
 namespace orowan::reduce {
 
-DislocationGlide measure_glide(const ShearRun& run, const ShearSeries& series, std::size_t begin,
+DislocationGlide measure_glide(const ShearRun& run, const RecordedSeries& series, std::size_t begin,
                                const RegimeThresholds& thresholds) {
   DislocationGlide glide;
   const double nan = std::nan("");
   const double wall_speed = run.shear_rate * run.height;  // v_w [m/s]
   // Records of the window with a core (t = strain / shear_rate).
   std::vector<double> time, x, counts;
-  const bool recorded = series.core_x.size() == series.strain.size() &&
-                        series.dislocation_count.size() == series.strain.size();
-  for (std::size_t k = begin; recorded && k < series.core_x.size(); ++k) {
-    counts.push_back(series.dislocation_count[k]);
-    if (!std::isfinite(series.core_x[k])) continue;
-    time.push_back(series.strain[k] / run.shear_rate);
-    x.push_back(series.core_x[k]);
+  const bool recorded = series.core_x().size() == series.strain().size() &&
+                        series.dislocation_count().size() == series.strain().size();
+  for (std::size_t k = begin; recorded && k < series.core_x().size(); ++k) {
+    counts.push_back(series.dislocation_count()[k]);
+    if (!std::isfinite(series.core_x()[k])) continue;
+    time.push_back(series.strain()[k] / run.shear_rate);
+    x.push_back(series.core_x()[k]);
   }
   if (!counts.empty() &&
       std::all_of(counts.begin(), counts.end(), [](double c) { return std::isfinite(c); })) {
@@ -63,14 +63,14 @@ DislocationGlide measure_glide(const ShearRun& run, const ShearSeries& series, s
 
   // Passes over the whole series, relative to the upper half.
   double first_x = nan, first_t = nan, last_x = nan, last_t = nan;
-  for (std::size_t k = 0; recorded && k < series.core_x.size(); ++k) {
-    if (!std::isfinite(series.core_x[k])) continue;
-    const double t = series.strain[k] / run.shear_rate;
+  for (std::size_t k = 0; recorded && k < series.core_x().size(); ++k) {
+    if (!std::isfinite(series.core_x()[k])) continue;
+    const double t = series.strain()[k] / run.shear_rate;
     if (std::isnan(first_x)) {
-      first_x = series.core_x[k];
+      first_x = series.core_x()[k];
       first_t = t;
     }
-    last_x = series.core_x[k];
+    last_x = series.core_x()[k];
     last_t = t;
   }
   glide.passes = (last_x - first_x - wall_speed * (last_t - first_t)) / run.length;

@@ -37,7 +37,7 @@ struct DislocationGlide {
   bool measured_single_dislocation = false;
 };
 
-DislocationGlide measure_glide(const ShearRun& run, const ShearSeries& series, std::size_t begin,
+DislocationGlide measure_glide(const ShearRun& run, const RecordedSeries& series, std::size_t begin,
                                const RegimeThresholds& thresholds = {});
 
 }  // namespace orowan::reduce

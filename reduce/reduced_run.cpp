@@ -10,7 +10,7 @@
 
 namespace orowan::reduce {
 
-ReducedRun reduce_run(const ShearRun& run, const ShearSeries& series,
+ReducedRun reduce_run(const ShearRun& run, const RecordedSeries& series,
                       const kernel::Material& material, const ReductionSettings& settings) {
   ReducedRun reduced;
   reduced.id = run.id;
@@ -24,16 +24,16 @@ ReducedRun reduce_run(const ShearRun& run, const ShearSeries& series,
   reduced.mobile_count = run.mobile_count;
 
   const double fraction = settings.window_fraction;
-  const std::size_t length = series.sigma_yy.size();
+  const std::size_t length = series.sigma_yy().size();
   const std::size_t begin = stats::steady_window_begin(length, fraction);
   reduced.records = static_cast<std::int64_t>(length);
   reduced.window_records = static_cast<std::int64_t>(length - begin);
-  reduced.window_start_strain = series.strain.at(begin);
+  reduced.window_start_strain = series.strain().at(begin);
 
-  const stats::SteadyValue sigma_xx = stats::steady_value(series.sigma_xx, fraction);
-  const stats::SteadyValue sigma_yy = stats::steady_value(series.sigma_yy, fraction);
-  const stats::SteadyValue sigma_xy = stats::steady_value(series.sigma_xy, fraction);
-  const stats::SteadyValue deficit = stats::steady_value(series.coordination_deficit, fraction);
+  const stats::SteadyValue sigma_xx = stats::steady_value(series.sigma_xx(), fraction);
+  const stats::SteadyValue sigma_yy = stats::steady_value(series.sigma_yy(), fraction);
+  const stats::SteadyValue sigma_xy = stats::steady_value(series.sigma_xy(), fraction);
+  const stats::SteadyValue deficit = stats::steady_value(series.coordination_deficit(), fraction);
   reduced.sigma_xx = sigma_xx.mean;
   reduced.sigma_xx_error = sigma_xx.error;
   reduced.sigma_yy = sigma_yy.mean;
@@ -60,7 +60,7 @@ ReducedRun reduce_run(const ShearRun& run, const ShearSeries& series,
   if (confined) {
     // mu_b = -sigma_xy / sigma_yy: the ratio of the means, not the mean of the ratio.
     const stats::SteadyValue ratio =
-        stats::steady_bulk_friction(series.sigma_xy, series.sigma_yy, fraction);
+        stats::steady_bulk_friction(series.sigma_xy(), series.sigma_yy(), fraction);
     reduced.mu_b = ratio.mean;
     reduced.mu_b_error = ratio.error;
     reduced.mu_b_block_size = static_cast<std::int64_t>(ratio.block_size);

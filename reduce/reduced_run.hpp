@@ -85,7 +85,7 @@ struct ReducedRun {
 // Throws std::invalid_argument if the series has fewer than 2 records or non-finite values.
 // A run whose steady sigma_yy is not positive (the crystal lost its confinement) gets NaN for
 // mu_b and I and is never in the single-dislocation regime.
-ReducedRun reduce_run(const ShearRun& run, const ShearSeries& series,
+ReducedRun reduce_run(const ShearRun& run, const RecordedSeries& series,
                       const kernel::Material& material, const ReductionSettings& settings);
 
 }  // namespace orowan::reduce

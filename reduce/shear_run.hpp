@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "store/recorded_series.hpp"
+
 namespace orowan::reduce {
 
 struct ShearRun {
@@ -28,19 +30,9 @@ struct ShearRun {
   double depth = 0.0;              // d [m], thickness of the layer (the particle diameter)
 };
 
-// The recorded series the reducer uses, each of the run's series_length records.
-struct ShearSeries {
-  std::vector<double> strain;
-  std::vector<double> sigma_xx;                   // [Pa], compressive positive
-  std::vector<double> sigma_yy;                   // [Pa]
-  std::vector<double> sigma_xy;                   // [Pa], from r_x F_y
-  std::vector<double> coordination_deficit;       // N (6 - Z)
-  std::vector<double> sigma_yx;                   // [Pa], from r_y F_x
-  std::vector<double> wall_force_x;               // contact force on the top wall [N]
-  std::vector<double> kinetic_energy;             // translational + rotational [J]
-  std::vector<double> rotational_kinetic_energy;  // [J]
-  std::vector<double> dislocation_count;          // clusters of defects large enough to be cores
-  std::vector<double> core_x;  // unwrapped x of the largest cluster [m] (NaN: none)
-};
+// The recorded series of a shear run: store/recorded_series.hpp, each of the run's
+// series_length records (the store reader fills every observable; NaN where an older store
+// lacks one).
+using store::RecordedSeries;
 
 }  // namespace orowan::reduce

@@ -149,10 +149,10 @@ StoreReader::StoreReader(const std::string& path, const LegacyMaterial& legacy_m
   }
 }
 
-ShearSeries StoreReader::series(const ShearRun& run) const {
+RecordedSeries StoreReader::series(const ShearRun& run) const {
   const hdf5::Group group = hdf5::Group::open(file_, layout::series);
   const std::size_t length = lengths_.at(run.shear_row);
-  const auto row = [&](const char* name) {
+  const auto row = [&](const std::string& name) {
     // Stores of format 1 lack the newer observables: NaN, i.e. not measured.
     if (!hdf5::exists(group, name)) return std::vector<double>(length, std::nan(""));
     const hdf5::Dataset dataset = hdf5::Dataset::open(group, name);
@@ -164,18 +164,9 @@ ShearSeries StoreReader::series(const ShearRun& run) const {
     values.resize(length);
     return values;
   };
-  ShearSeries series;
-  series.strain = row("strain");
-  series.sigma_xx = row("sigma_xx");
-  series.sigma_yy = row("sigma_yy");
-  series.sigma_xy = row("sigma_xy");
-  series.coordination_deficit = row("coordination_deficit");
-  series.sigma_yx = row("sigma_yx");
-  series.wall_force_x = row("wall_force_x");
-  series.kinetic_energy = row("kinetic_energy");
-  series.rotational_kinetic_energy = row("rotational_kinetic_energy");
-  series.dislocation_count = row("dislocation_count");
-  series.core_x = row("core_x");
+  RecordedSeries series;
+  for (std::size_t k = 0; k < store::observable_count; ++k)
+    series.columns[k] = row(std::string(layout::observables[k]));
   return series;
 }
 

@@ -37,7 +37,7 @@ class StoreReader {
   // The shear runs whose status is done and that recorded at least 2 values, in run order.
   const std::vector<ShearRun>& done_shear_runs() const { return done_; }
   // The first `records` (the run's series_length) values of the run's recorded series.
-  ShearSeries series(const ShearRun& run) const;
+  RecordedSeries series(const ShearRun& run) const;
   std::size_t series_length(const ShearRun& run) const { return lengths_.at(run.shear_row); }
 
  private:

@@ -28,7 +28,7 @@ void add_reason(std::string& reasons, const std::string& reason) {
 
 }  // namespace
 
-Validity assess_validity(const ShearRun& run, const ShearSeries& series, std::size_t begin,
+Validity assess_validity(const ShearRun& run, const RecordedSeries& series, std::size_t begin,
                          double mu_b, const kernel::Material& material,
                          const ValidityThresholds& thresholds) {
   Validity validity;
@@ -38,16 +38,16 @@ Validity assess_validity(const ShearRun& run, const ShearSeries& series, std::si
           ? run.time_step / kernel::max_stable_spin_time_step(material, run.alpha, run.restitution)
           : 0.0;
 
-  const std::size_t length = series.sigma_yy.size();
+  const std::size_t length = series.sigma_yy().size();
   const auto window = [begin, length](const std::vector<double>& column) {
     // A column the series does not hold (e.g. built by hand) reads as not measured.
     if (column.size() != length) return std::span<const double>(&nan_value, 1);
     return std::span<const double>(column).subspan(begin);
   };
-  const std::span<const double> yy = window(series.sigma_yy), xy = window(series.sigma_xy),
-                                yx = window(series.sigma_yx), fx = window(series.wall_force_x),
-                                kinetic = window(series.kinetic_energy),
-                                rotational = window(series.rotational_kinetic_energy);
+  const std::span<const double> yy = window(series.sigma_yy()), xy = window(series.sigma_xy()),
+                                yx = window(series.sigma_yx()), fx = window(series.wall_force_x()),
+                                kinetic = window(series.kinetic_energy()),
+                                rotational = window(series.rotational_kinetic_energy());
   if (!all_finite(yx) || !all_finite(fx) || !all_finite(rotational) || !all_finite(kinetic)) {
     validity.mu_b_wall = validity.wall_mismatch = validity.stress_asymmetry = nan;
     validity.rotational_energy_fraction = nan;

@@ -56,7 +56,7 @@ struct Validity {
 };
 
 // Over the window [begin, end) of the series; mu_b is the run's virial mu_b.
-Validity assess_validity(const ShearRun& run, const ShearSeries& series, std::size_t begin,
+Validity assess_validity(const ShearRun& run, const RecordedSeries& series, std::size_t begin,
                          double mu_b, const kernel::Material& material,
                          const ValidityThresholds& thresholds = {});
 

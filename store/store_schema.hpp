@@ -155,6 +155,24 @@ inline constexpr std::array provenance_runs = {
             "the cost model's estimate used to schedule the run"},
 };
 
+// /provenance/runs/seconds_<phase>: wall-clock time of each phase of the time step
+// (kernel/phase_timers.hpp, in its phase order) over the job that finished the run, when it was
+// timed (`orowan run --profile`, `orowan simulate --profile`); NaN when it was not.
+inline constexpr std::array provenance_phase_seconds = {
+    Dataset{"seconds_kick_and_drift", Type::float64, 0, nan, "s", "kick and drift time",
+            "first half kick and drift of the mobile particles; NaN: not timed"},
+    Dataset{"seconds_wall", Type::float64, 0, nan, "s", "wall time",
+            "the top wall following its protocol; NaN: not timed"},
+    Dataset{"seconds_neighbours", Type::float64, 0, nan, "s", "neighbour list time",
+            "rebuilds of the neighbour list; NaN: not timed"},
+    Dataset{"seconds_forces", Type::float64, 0, nan, "s", "force time",
+            "pair forces, torques and the final half kick; NaN: not timed"},
+    Dataset{"seconds_energy_balance", Type::float64, 0, nan, "s", "energy balance time",
+            "the energy meter's work integrals (when on); NaN: not timed"},
+    Dataset{"seconds_measure", Type::float64, 0, nan, "s", "measurement time",
+            "observables, health check and core samples; NaN: not timed"},
+};
+
 // /results/series/<name>: float64 [run, record], the recorded observables of every shear run
 // (kernel/observables.hpp). The order is the order of RecordedSeries' columns.
 inline constexpr std::array series = {

@@ -33,7 +33,7 @@ class CampaignError : public std::runtime_error {
 // the rule: engine/farm/stopping_rule.hpp). At every multiple of check_interval steps, once the
 // recorded strain reaches min_strain, mu_b = -sigma_xy / sigma_yy is estimated from the
 // recorded series exactly as the reducer does (mean over the final window_fraction of the
-// series, block-averaged error of the ratio: reduce/steady_value.hpp); the run stops when that
+// series, block-averaged error of the ratio: stats/steady_value.hpp); the run stops when that
 // window is steady and error / |mu_b| <= target_relative_error.
 struct AdaptiveStop {
   double target_relative_error = 0.0;  // in (0, 1)

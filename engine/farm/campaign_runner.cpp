@@ -165,7 +165,9 @@ CampaignRunResult run_campaign(const CampaignRunOptions& options, MPI_Comm world
   const StopSignals stop_signals;
 
   std::string text;
-  on_root(communicator, [&] { text = read_text(options.campaign_path); });
+  on_root(communicator, [&] {
+    text = options.campaign_text.empty() ? read_text(options.campaign_path) : options.campaign_text;
+  });
   communicator.broadcast(text);
   // Every rank parses the same text, so a bad campaign throws the same error everywhere.
   const Campaign campaign =
@@ -205,7 +207,9 @@ CampaignRunResult run_campaign(const CampaignRunOptions& options, MPI_Comm world
   if (static_cast<StorePlan>(how) != StorePlan::create && previous_commit != this_build_commit())
     record_continuation(communicator.get(), store.file(), previous_commit);
   const FarmSettings settings{.checkpoint_directory = checkpoints,
-                              .poll_interval = options.poll_interval};
+                              .poll_interval = options.poll_interval,
+                              .instruments = options.instruments,
+                              .run_ended = options.run_ended};
   int interrupted = 0;
   if (communicator.is_root()) {
     spdlog::info("store {} (MPI-IO layer: {})", store_path, store.mpi_io_layer());

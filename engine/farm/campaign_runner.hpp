@@ -15,8 +15,12 @@
 #include <mpi.h>
 
 #include <chrono>
+#include <functional>
 #include <stdexcept>
 #include <string>
+
+#include "engine/farm/run_executor.hpp"
+#include "engine/farm/run_report.hpp"
 
 namespace orowan::engine {
 
@@ -32,17 +36,21 @@ struct OtherBuildStore : std::runtime_error {
 };
 
 struct CampaignRunOptions {
-  std::string campaign_path;
-  std::string store_path;  // empty: the campaign's `store`
+  std::string campaign_path;  // the file to read, or with campaign_text the name errors give
+  std::string campaign_text;  // non-empty: the campaign itself (`orowan simulate` writes one)
+  std::string store_path;     // empty: the campaign's `store`
   bool allow_unstable_time_step = false;
   bool allow_other_build = false;  // resume or extend a store written by another build
   std::chrono::milliseconds poll_interval{20};
+  RunInstruments instruments;                       // what every run measures besides its results
+  std::function<void(const RunReport&)> run_ended;  // rank 0: each run that ended
 };
 
 enum class CampaignRunResult { complete, interrupted };
 
 // Collective over `world`. Throws the same exception on every rank: CampaignError (bad
-// campaign), ForeignStore, OtherBuildStore, StoreError (unusable store), StoreBusy (lock held by a live run).
+// campaign), ForeignStore, OtherBuildStore, StoreError (unusable store), StoreBusy (lock held by a
+// live run).
 CampaignRunResult run_campaign(const CampaignRunOptions& options, MPI_Comm world);
 
 }  // namespace orowan::engine

@@ -5,10 +5,13 @@
 #include <mpi.h>
 
 #include <chrono>
+#include <functional>
 #include <string>
 
 #include "engine/campaign/run_plan.hpp"
 #include "engine/farm/bookkeeper.hpp"
+#include "engine/farm/run_executor.hpp"
+#include "engine/farm/run_report.hpp"
 #include "engine/store/lock_file.hpp"
 #include "engine/store/store.hpp"
 
@@ -19,6 +22,10 @@ struct FarmSettings {
   // How long an idle rank sleeps between two MPI_Iprobe polls: short against a run, long
   // enough that an idle rank uses well under 1% of a core.
   std::chrono::milliseconds poll_interval{20};
+  RunInstruments instruments;  // what every run measures besides its results
+  // Called on rank 0 with the report of every run that ended (done or failed), after the store
+  // has recorded it.
+  std::function<void(const RunReport&)> run_ended;
 };
 
 enum class FarmOutcome { complete, interrupted };

@@ -54,6 +54,8 @@ FarmOutcome run_master(MPI_Comm communicator, Bookkeeper& bookkeeper, LockFile& 
         if (report.outcome == RunOutcome::interrupted) {
           interrupted = true;
           stop_all("a worker was interrupted by a signal");
+        } else if (settings.run_ended) {
+          settings.run_ended(report);
         }
       } else {
         spdlog::error("master: unexpected message tag {} from rank {}", message->tag,

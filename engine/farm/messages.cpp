@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <iterator>
 #include <string>
 #include <thread>
 
@@ -27,6 +28,7 @@ struct WireReport {
   double stop_strain = 0.0;
   double stop_mu_b = 0.0;
   double stop_relative_error = 0.0;
+  double phase_seconds[kernel::step_phase_count] = {};
   char failure_reason[store_layout::failure_reason_width] = {};
   char stop_reason[store_layout::stop_reason_width] = {};
   char host[store_layout::host_width] = {};
@@ -107,6 +109,8 @@ void send_report(MPI_Comm communicator, const RunReport& report) {
   wire.stop_strain = report.record.stop_strain;
   wire.stop_mu_b = report.record.stop_mu_b;
   wire.stop_relative_error = report.record.stop_relative_error;
+  std::copy(report.provenance.phase_seconds.begin(), report.provenance.phase_seconds.end(),
+            wire.phase_seconds);
   copy_text(wire.failure_reason, report.record.failure_reason);
   copy_text(wire.stop_reason, report.record.stop_reason);
   copy_text(wire.host, report.provenance.host);
@@ -135,6 +139,8 @@ RunReport receive_report(MPI_Comm communicator, int worker) {
                                        .particle_steps_per_second = wire.particle_steps_per_second,
                                        .finished_utc = text_of(wire.finished_utc),
                                        .restarts = wire.restarts};
+  std::copy(std::begin(wire.phase_seconds), std::end(wire.phase_seconds),
+            report.provenance.phase_seconds.begin());
   return report;
 }
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "engine/checkpoint/checkpoint_file.hpp"
+#include "engine/farm/run_driver.hpp"
 #include "kernel/simulation.hpp"
 
 namespace orowan::engine {
@@ -52,6 +53,10 @@ ExecutedRun execute_run(const RunPlan& plan, std::size_t run,
     simulation.start_relaxation();
   }
 
+  simulation.enable_phase_timers(hooks.instruments.phase_timers);
+  const bool energy_balance = shear && hooks.instruments.energy_balance;
+  if (energy_balance) simulation.enable_energy_balance(true);
+
   const auto wall_seconds = [&] {
     return wall_before + std::chrono::duration<double>(Clock::now() - started).count();
   };
@@ -62,55 +67,44 @@ ExecutedRun execute_run(const RunPlan& plan, std::size_t run,
                                               .wall_seconds = wall_seconds(),
                                               .restarts = result.restarts});
   };
-  const kernel::Simulation::Recorder recorder = [&](const kernel::Observables& observables) {
-    if (shear) result.series.append(observables);
+  const auto record_instruments = [&](ExecutedRun& executed) {
+    if (hooks.instruments.phase_timers) executed.phase_timers = simulation.phase_timers();
+    if (energy_balance) executed.energy_balance = simulation.energy_balance();
   };
 
-  const std::optional<AdaptiveStop> adaptive = shear ? planned.adaptive_stop : std::nullopt;
-  const auto last_strain = [&] { return result.series.columns[1].back(); };
-  static_assert(store_layout::observables[1] == "strain");
-
   const long first_step = simulation.step();
-  // One step per call: a stop request is honoured at the next step. The recorder and the
-  // record test use the phase's step count, so this equals advance(steps) bit for bit.
-  while (simulation.step() < planned.steps && !simulation.failure()) {
-    simulation.advance(1, planned.record_interval, recorder);
-    if (simulation.failure()) break;
-    const long step = simulation.step();
-    if (adaptive && is_check_step(*adaptive, step, planned.steps)) {
-      const MuBEstimate estimate = estimate_mu_b(result.series, adaptive->window_fraction);
-      if (has_converged(*adaptive, estimate, last_strain())) {
-        result.converged = true;
-        result.stop_estimate = estimate;
-        spdlog::debug("run {}: converged at step {} (strain {:.4g}): mu_b = {:.5g} +- {:.2g}",
-                      planned.id, step, last_strain(), estimate.mu_b, estimate.error);
-        break;
-      }
-    }
-    const bool periodic =
-        planned.checkpoint_interval > 0 && step % planned.checkpoint_interval == 0;
-    if (step < planned.steps && periodic) {
-      write_checkpoint(checkpoint_path);
-      if (hooks.checkpoint_written) hooks.checkpoint_written(step);
-    }
-    if (step < planned.steps && hooks.stop_requested && hooks.stop_requested()) {
-      if (!periodic) write_checkpoint(checkpoint_path);
-      result.outcome = RunOutcome::interrupted;
-      result.steps_done = step;
-      result.steps_this_job = step - first_step;
-      result.wall_seconds = wall_seconds();
-      return result;
-    }
-  }
+  const DriveSettings settings{.steps = planned.steps,
+                               .record_interval = planned.record_interval,
+                               .checkpoint_interval = planned.checkpoint_interval,
+                               .adaptive_stop = shear ? planned.adaptive_stop : std::nullopt};
+  const DriveHooks drive_hooks{.checkpoint =
+                                   [&](long step, bool periodic) {
+                                     write_checkpoint(checkpoint_path);
+                                     if (periodic && hooks.checkpoint_written)
+                                       hooks.checkpoint_written(step);
+                                   },
+                               .stop_requested = hooks.stop_requested};
+  const DriveResult driven =
+      drive_run(simulation, settings, shear ? &result.series : nullptr, drive_hooks);
 
   result.steps_done = simulation.step();
   result.steps_this_job = result.steps_done - first_step;
+  result.wall_seconds = wall_seconds();
+  record_instruments(result);
+  if (driven.end == DriveEnd::interrupted) {
+    result.outcome = RunOutcome::interrupted;
+    return result;
+  }
   result.failure = simulation.failure();
   result.outcome = result.failure ? RunOutcome::failed : RunOutcome::completed;
-  if (result.series.size() > 0) result.stop_strain = last_strain();
-  if (adaptive && !result.failure && !result.converged && result.series.size() > 0) {
-    result.stop_estimate = estimate_mu_b(result.series, adaptive->window_fraction);
+  result.converged = driven.end == DriveEnd::converged;
+  result.stop_estimate = driven.stop_estimate;
+  if (result.converged) {
+    spdlog::debug("run {}: converged at step {} (strain {:.4g}): mu_b = {:.5g} +- {:.2g}",
+                  planned.id, result.steps_done, result.series.strain().back(),
+                  driven.stop_estimate->mu_b, driven.stop_estimate->error);
   }
+  if (result.series.size() > 0) result.stop_strain = result.series.strain().back();
   result.state = particle_state(simulation);
   if (!shear && result.outcome == RunOutcome::completed) {
     write_checkpoint(relaxed_state_path(checkpoint_directory, planned.id));

@@ -25,13 +25,23 @@
 #include "engine/farm/stopping_rule.hpp"
 #include "engine/store/particle_state.hpp"
 #include "engine/store/recorded_series.hpp"
+#include "kernel/energy_balance.hpp"
 #include "kernel/failure.hpp"
+#include "kernel/phase_timers.hpp"
 
 namespace orowan::engine {
+
+// What to measure besides the run's own results; neither changes its trajectory (the energy
+// meter only adds work integrals, tests/hard/energy_balance_test.cpp).
+struct RunInstruments {
+  bool phase_timers = false;    // wall-clock time per phase of the step (kernel/phase_timers.hpp)
+  bool energy_balance = false;  // shear runs: the energy balance (kernel/energy_balance.hpp)
+};
 
 struct RunHooks {
   std::function<bool()> stop_requested;               // asked after every step
   std::function<void(long step)> checkpoint_written;  // after each periodic checkpoint
+  RunInstruments instruments;
 };
 
 struct ExecutedRun {
@@ -48,6 +58,10 @@ struct ExecutedRun {
   bool converged = false;
   std::optional<MuBEstimate> stop_estimate;
   double stop_strain = std::numeric_limits<double>::quiet_NaN();  // of the last record (shear)
+  // When asked for (RunInstruments), over the steps of this job only (a resumed run's earlier
+  // jobs are not included).
+  std::optional<kernel::PhaseTimers> phase_timers;
+  std::optional<kernel::EnergyBalance> energy_balance;  // shear runs
 };
 
 // Runs plan.runs[run], with its checkpoints in `checkpoint_directory`.

@@ -60,6 +60,8 @@ RunReport perform_run(const Store& store, const RunPlan& plan, std::size_t run,
               : 0.0,
       .finished_utc = utc_now(),
       .restarts = executed.restarts};
+  if (executed.phase_timers) report.provenance.phase_seconds = executed.phase_timers->seconds;
+  report.energy_balance = executed.energy_balance;
   return report;
 }
 

@@ -3,8 +3,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 
 #include "engine/store/run_table.hpp"
+#include "kernel/energy_balance.hpp"
 
 namespace orowan::engine {
 
@@ -19,6 +21,9 @@ struct RunReport {
   RunOutcome outcome = RunOutcome::completed;
   RunRecord record;             // the run's new state columns
   ProvenanceRecord provenance;  // completed and failed runs
+  // Shear runs with RunInstruments::energy_balance. Not sent over MPI: only the serial farm
+  // (`orowan simulate`, one-rank `orowan run`) hands it on.
+  std::optional<kernel::EnergyBalance> energy_balance;
 };
 
 }  // namespace orowan::engine

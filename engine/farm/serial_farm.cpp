@@ -21,11 +21,13 @@ FarmOutcome run_serially(const Store& store, const RunPlan& plan, Bookkeeper& bo
                              [&](long step) {
                                bookkeeper.checkpointed(*run, step);
                                bookkeeper.log_progress_if_due();
-                             }};
+                             },
+                         .instruments = settings.instruments};
     const RunReport report =
         perform_run(store, plan, *run, settings.checkpoint_directory, hooks, /*rank=*/0);
     bookkeeper.finish(report);
     interrupted = report.outcome == RunOutcome::interrupted;
+    if (!interrupted && settings.run_ended) settings.run_ended(report);
     bookkeeper.log_progress_if_due();
   }
   bookkeeper.log_summary();

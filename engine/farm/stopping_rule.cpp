@@ -18,7 +18,7 @@ std::size_t column_of(std::string_view name) {
 }
 
 // Fewest records per half-window for the drift test: block averaging a half needs a few
-// levels (reduce/block_average.hpp); below this the window is not called steady.
+// levels (stats/block_average.hpp); below this the window is not called steady.
 constexpr std::size_t minimum_half_window = 16;
 
 }  // namespace

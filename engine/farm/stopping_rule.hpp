@@ -4,7 +4,7 @@
 // from a checkpoint (which carries the series) stops at exactly the step the uninterrupted run
 // stops at, whatever the number of ranks.
 //
-// The estimate is the reducer's, from the same functions (reduce/steady_value.hpp): mu_b =
+// The estimate is the reducer's, from the same functions (stats/steady_value.hpp): mu_b =
 // -sigma_xy / sigma_yy as the ratio of the means over the final window_fraction of the
 // series, its standard error by block averaging the delta-method linearisation of the ratio.
 // A run stops at a check step (a multiple of check_interval) when

@@ -50,7 +50,8 @@ void run_worker(MPI_Comm communicator, const Store& store, const RunPlan& plan,
               return stop_received;
             },
         .checkpoint_written =
-            [&](long step) { messages::send_checkpointed(communicator, run, step); }};
+            [&](long step) { messages::send_checkpointed(communicator, run, step); },
+        .instruments = settings.instruments};
     const RunReport report =
         perform_run(store, plan, run, settings.checkpoint_directory, hooks, rank);
     messages::send_report(communicator, report);

@@ -24,9 +24,4 @@ std::array<double, observable_count> observable_values(const kernel::Observables
           o.core_y};
 }
 
-void RecordedSeries::append(const kernel::Observables& observables) {
-  const auto values = observable_values(observables);
-  for (std::size_t k = 0; k < observable_count; ++k) columns[k].push_back(values[k]);
-}
-
 }  // namespace orowan::engine

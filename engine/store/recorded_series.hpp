@@ -1,27 +1,24 @@
 #pragma once
-// The observables a shear run records, one column per store_layout::observables entry, in
-// memory until the run ends (checkpoints carry it, so a resumed run keeps its early records).
+// The observables a shear run records (store/recorded_series.hpp), in memory until the run ends
+// (checkpoints carry it, so a resumed run keeps its early records), and the one place that maps
+// kernel::Observables to the store's names.
 
 #include <array>
-#include <cstddef>
-#include <vector>
 
-#include "store/store_layout.hpp"
 #include "kernel/observables.hpp"
+#include "store/recorded_series.hpp"
 
 namespace orowan::engine {
 
-inline constexpr std::size_t observable_count = store_layout::observables.size();
+using store::observable_count;
+using store::RecordedSeries;
 
-// The values of one recording step in store_layout::observables order (the one place that maps
-// kernel::Observables to the store's names).
+// The values of one recording step in store_layout::observables order.
 std::array<double, observable_count> observable_values(const kernel::Observables& observables);
 
-struct RecordedSeries {
-  std::array<std::vector<double>, observable_count> columns;
-
-  void append(const kernel::Observables& observables);
-  std::size_t size() const { return columns[0].size(); }
-};
+// Appends the observables of one recording step to `series`.
+inline void append(RecordedSeries& series, const kernel::Observables& observables) {
+  series.append(observable_values(observables));
+}
 
 }  // namespace orowan::engine

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <string>
 
 #include "engine/campaign/cost_model.hpp"
 #include "engine/campaign/dislocation_speeds.hpp"
@@ -27,6 +28,16 @@ constexpr bool in_schema(const char* const (&names)[N]) {
   return true;
 }
 static_assert(in_schema(integer_parameters) && in_schema(real_parameters));
+
+// The phase columns follow the kernel's phases, in its order.
+constexpr bool phase_columns_follow_the_kernel() {
+  for (std::size_t k = 0; k < kernel::step_phase_count; ++k) {
+    const std::string_view column = store_schema::provenance_phase_seconds[k].name;
+    if (column != std::string("seconds_") + std::string(kernel::step_phase_keys[k])) return false;
+  }
+  return store_schema::provenance_phase_seconds.size() == kernel::step_phase_count;
+}
+static_assert(phase_columns_follow_the_kernel());
 
 template <class T>
 void write_one(const Dataset& column, std::size_t row, T value) {
@@ -65,7 +76,7 @@ RunTable::RunTable(const hdf5::Object& file, bool create, std::size_t rows) {
     const hdf5::Group runs = hdf5::Group::create(file, layout::runs);
     const hdf5::Group provenance = hdf5::Group::create(file, layout::provenance_runs);
     create_table(runs, store_schema::run_parameters, store_schema::run_state, rows);
-    create_table(provenance, store_schema::provenance_runs, std::array<store_schema::Dataset, 0>{},
+    create_table(provenance, store_schema::provenance_runs, store_schema::provenance_phase_seconds,
                  rows);
   }
   runs_ = hdf5::Group::open(file, layout::runs);
@@ -88,6 +99,13 @@ RunTable::RunTable(const hdf5::Object& file, bool create, std::size_t rows) {
   speed_ = Dataset::open(provenance_, "particle_steps_per_second");
   finished_utc_ = Dataset::open(provenance_, "finished_utc");
   restarts_ = Dataset::open(provenance_, "restarts");
+  has_phase_columns_ = hdf5::exists(provenance_, store_schema::provenance_phase_seconds[0].name);
+  if (has_phase_columns_) {
+    for (std::size_t k = 0; k < kernel::step_phase_count; ++k) {
+      phase_seconds_[k] =
+          Dataset::open(provenance_, std::string(store_schema::provenance_phase_seconds[k].name));
+    }
+  }
 }
 
 void RunTable::write_parameters(const RunPlan& plan) const {
@@ -168,6 +186,10 @@ void RunTable::write_provenance(std::size_t row, const ProvenanceRecord& record)
   write_one(speed_, row, record.particle_steps_per_second);
   write_text(finished_utc_, row, record.finished_utc);
   write_one(restarts_, row, record.restarts);
+  if (has_phase_columns_) {
+    for (std::size_t k = 0; k < kernel::step_phase_count; ++k)
+      write_one(phase_seconds_[k], row, record.phase_seconds[k]);
+  }
 }
 
 std::vector<std::string> RunTable::ids() const {
@@ -212,6 +234,11 @@ std::vector<ProvenanceRecord> RunTable::provenance() const {
   const auto speed = speed_.read<double>();
   const auto finished_utc = finished_utc_.read_strings();
   const auto restarts = restarts_.read<std::int64_t>();
+  std::array<std::vector<double>, kernel::step_phase_count> phase_seconds;
+  for (std::size_t k = 0; k < kernel::step_phase_count; ++k) {
+    phase_seconds[k] = has_phase_columns_ ? phase_seconds_[k].read<double>()
+                                          : std::vector<double>(host.size(), NAN);
+  }
   std::vector<ProvenanceRecord> records(host.size());
   for (std::size_t r = 0; r < records.size(); ++r) {
     records[r] = ProvenanceRecord{.host = host[r],
@@ -220,6 +247,8 @@ std::vector<ProvenanceRecord> RunTable::provenance() const {
                                   .particle_steps_per_second = speed[r],
                                   .finished_utc = finished_utc[r],
                                   .restarts = restarts[r]};
+    for (std::size_t k = 0; k < kernel::step_phase_count; ++k)
+      records[r].phase_seconds[k] = phase_seconds[k][r];
   }
   return records;
 }

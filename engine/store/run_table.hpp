@@ -8,6 +8,7 @@
 // campaign in memory; workers write only the series and particle states of the run they hold
 // (series_table.hpp, state_table.hpp). So no two ranks ever write the same element.
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -16,6 +17,7 @@
 #include "engine/campaign/run_plan.hpp"
 #include "hdf5/dataset.hpp"
 #include "hdf5/object.hpp"
+#include "kernel/phase_timers.hpp"
 #include "store/store_layout.hpp"
 
 namespace orowan::engine {
@@ -46,6 +48,15 @@ struct ProvenanceRecord {
   double particle_steps_per_second = 0.0;  // particle_count * steps / wall_seconds
   std::string finished_utc;                // ISO 8601
   std::int64_t restarts = 0;               // times it was resumed from a checkpoint
+  // Wall-clock seconds per phase of the step (kernel::StepPhase order) in the job that finished
+  // the run, when timed; NaN when not.
+  std::array<double, kernel::step_phase_count> phase_seconds = not_timed();
+
+  static std::array<double, kernel::step_phase_count> not_timed() {
+    std::array<double, kernel::step_phase_count> seconds;
+    seconds.fill(std::numeric_limits<double>::quiet_NaN());
+    return seconds;
+  }
 };
 
 class RunTable {
@@ -77,6 +88,9 @@ class RunTable {
   bool has_stop_columns_ = false;
   hdf5::Dataset stop_strain_, stop_mu_b_, stop_relative_error_;
   hdf5::Dataset host_, rank_, wall_seconds_, speed_, finished_utc_, restarts_;
+  // Absent from stores written before phase timing existed: then not written, read as NaN.
+  bool has_phase_columns_ = false;
+  std::array<hdf5::Dataset, kernel::step_phase_count> phase_seconds_;
 };
 
 }  // namespace orowan::engine

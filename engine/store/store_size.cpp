@@ -33,7 +33,8 @@ std::uint64_t expected_store_bytes(const StoreShape& shape) {
   const std::uint64_t runs = shape.runs();
   const std::uint64_t run_tables =
       runs * (row_bytes(store_schema::run_parameters) + row_bytes(store_schema::run_state) +
-              row_bytes(store_schema::provenance_runs));
+              row_bytes(store_schema::provenance_runs) +
+              row_bytes(store_schema::provenance_phase_seconds));
   const std::uint64_t series = static_cast<std::uint64_t>(shape.shear_runs) * shape.records *
                                row_bytes(store_schema::series);
   const std::uint64_t states = static_cast<std::uint64_t>(shape.relaxations + shape.shear_runs) *

@@ -61,16 +61,16 @@ TEST(StrainForRelativeError, FollowsTheInverseSquareRootLaw) {
 struct ConstructedRun {
   static constexpr double record_strain = 1e-3;
   static constexpr double mu0 = 0.03, pressure = 1000.0, phi = 0.5, noise_sd = 0.004;
-  ShearSeries series;
+  RecordedSeries series;
 
   explicit ConstructedRun(std::size_t records, std::uint64_t seed) {
     std::mt19937_64 random(seed);
     const std::vector<double> noise = reduce::testing::ar1_series(records, phi, noise_sd, random);
     for (std::size_t t = 0; t < records; ++t) {
-      series.strain.push_back(record_strain * static_cast<double>(t + 1));
-      series.sigma_yy.push_back(pressure);
-      series.sigma_xy.push_back(-pressure * (mu0 + noise[t]));
-      series.coordination_deficit.push_back(15.0 + 10.0 * noise[t]);
+      series.strain().push_back(record_strain * static_cast<double>(t + 1));
+      series.sigma_yy().push_back(pressure);
+      series.sigma_xy().push_back(-pressure * (mu0 + noise[t]));
+      series.coordination_deficit().push_back(15.0 + 10.0 * noise[t]);
     }
   }
 };

@@ -33,7 +33,7 @@ clean_refusal run_blocked.log "blocked\.h5\.checkpoints.*not a directory"
 # simulate: refused before the (here deliberately long) simulation starts.
 started=$SECONDS
 expect_exit 2 simulate.log "$OROWAN" simulate --shear-steps 2000000 -o /nonexistent/s.h5
-clean_refusal simulate.log "-o/--output /nonexistent/s\.h5: .*'/nonexistent' does not exist"
+clean_refusal simulate.log "-o/--output: error: /nonexistent/s\.h5: .*'/nonexistent' does not exist"
 ((SECONDS - started < 20)) || fail "simulate ran before refusing its output path"
-! grep -q "relaxing" simulate.log || fail "simulate started the simulation"
+! grep -q "campaign .simulate.: 2 runs" simulate.log || fail "simulate started the simulation"
 echo "PASS"

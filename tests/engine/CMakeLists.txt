@@ -3,6 +3,7 @@
 add_executable(engine_tests
   hdf5_wrappers_test.cpp
   lock_file_test.cpp
+  run_driver_test.cpp
   run_executor_test.cpp
   scheduler_test.cpp
   stopping_rule_test.cpp

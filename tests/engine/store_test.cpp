@@ -43,7 +43,7 @@ RecordedSeries some_series(std::size_t length, double offset) {
     o.step = static_cast<long>(50 * (i + 1));
     o.strain = offset + 0.001 * static_cast<double>(i);
     o.sigma_yy = 1.0 / 3.0 + offset;
-    series.append(o);
+    engine::append(series, o);
   }
   return series;
 }
@@ -111,6 +111,7 @@ TEST_F(StoreTest, EveryDatasetIsLabelledAndScaledFromTheSchema) {
   expect_schema_datasets(h5, layout::runs, store_schema::run_parameters, 1);
   expect_schema_datasets(h5, layout::runs, store_schema::run_state, 1);
   expect_schema_datasets(h5, layout::provenance_runs, store_schema::provenance_runs, 1);
+  expect_schema_datasets(h5, layout::provenance_runs, store_schema::provenance_phase_seconds, 1);
   expect_schema_datasets(h5, layout::series, store_schema::series, 2);
   expect_schema_datasets(h5, layout::relaxed, store_schema::particle_fields, 2);
   expect_schema_datasets(h5, layout::final_state, store_schema::particle_fields, 2);

@@ -19,9 +19,9 @@
 #include <cmath>
 
 #include "kernel/simulation.hpp"
-#include "stats/steady_value.hpp"
 #include "reduce/validity.hpp"
 #include "reference/lammps_run.hpp"
+#include "stats/steady_value.hpp"
 
 namespace orowan::testing {
 namespace {
@@ -48,17 +48,17 @@ reduce::Validity lammps_verdict(double time_step_fraction, long steps, long inte
   job.observable_interval = interval;
   const reference::LammpsResult lammps = reference::run_lammps(job);
 
-  reduce::ShearSeries series;
+  reduce::RecordedSeries series;
   for (const reference::LammpsObservables& o : lammps.observables) {
     if (o.step == 0) continue;  // the reducer's series start at the first recording step
-    series.strain.push_back(job.shear_rate * static_cast<double>(o.step) * scene.time_step);
-    series.sigma_xx.push_back(o.sigma_xx);
-    series.sigma_yy.push_back(o.sigma_yy);
-    series.sigma_xy.push_back(o.sigma_xy);
-    series.sigma_yx.push_back(o.sigma_xy);  // not available from LAMMPS (see the top)
-    series.wall_force_x.push_back(o.wall_force_x);
-    series.kinetic_energy.push_back(o.translational_energy + o.rotational_energy);
-    series.rotational_kinetic_energy.push_back(o.rotational_energy);
+    series.strain().push_back(job.shear_rate * static_cast<double>(o.step) * scene.time_step);
+    series.sigma_xx().push_back(o.sigma_xx);
+    series.sigma_yy().push_back(o.sigma_yy);
+    series.sigma_xy().push_back(o.sigma_xy);
+    series.sigma_yx().push_back(o.sigma_xy);  // not available from LAMMPS (see the top)
+    series.wall_force_x().push_back(o.wall_force_x);
+    series.kinetic_energy().push_back(o.translational_energy + o.rotational_energy);
+    series.rotational_kinetic_energy().push_back(o.rotational_energy);
   }
   reduce::ShearRun run;
   run.cells_x = 50;
@@ -71,8 +71,8 @@ reduce::Validity lammps_verdict(double time_step_fraction, long steps, long inte
   run.length = relaxed.box().length;
   run.height = relaxed.box().height;
   run.depth = scene.material.diameter;
-  const std::size_t begin = stats::steady_window_begin(series.sigma_yy.size(), 0.5);
-  const stats::SteadyValue ratio = stats::steady_ratio(series.sigma_xy, series.sigma_yy, 0.5);
+  const std::size_t begin = stats::steady_window_begin(series.sigma_yy().size(), 0.5);
+  const stats::SteadyValue ratio = stats::steady_ratio(series.sigma_xy(), series.sigma_yy(), 0.5);
   const reduce::Validity v =
       reduce::assess_validity(run, series, begin, -ratio.mean, scene.material);
   ::testing::Test::RecordProperty("mu_b", fmt::format("{:.4g}", -ratio.mean));

@@ -21,7 +21,7 @@ namespace orowan::reduce::test {
 namespace {
 
 DislocationGlide glide_of(const ShearedCrystal& crystal) {
-  const std::size_t begin = stats::steady_window_begin(crystal.series.sigma_yy.size(), 0.5);
+  const std::size_t begin = stats::steady_window_begin(crystal.series.sigma_yy().size(), 0.5);
   const DislocationGlide g = measure_glide(crystal.run, crystal.series, begin);
   std::printf("v_d %.4g m/s measured %.4g +- %.2g ratio %.4f +- %.4f count %g passes %.1f 1-d %d\n",
               crystal.run.dislocation_speed, g.v_d_measured, g.v_d_measured_error,

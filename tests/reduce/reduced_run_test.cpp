@@ -29,15 +29,15 @@ ShearRun constructed_run(double alpha) {
 
 // Constant series (sigma_yy = P, sigma_xy = -mu P, deficit D) except a transient in the first
 // half, which the final 20% never sees.
-ShearSeries constant_series(double pressure, double mu, double deficit, std::size_t n = 200) {
-  ShearSeries series;
+RecordedSeries constant_series(double pressure, double mu, double deficit, std::size_t n = 200) {
+  RecordedSeries series;
   for (std::size_t t = 0; t < n; ++t) {
     const bool transient = t < n / 2;
-    series.strain.push_back(0.01 * static_cast<double>(t));
-    series.sigma_xx.push_back(pressure);
-    series.sigma_yy.push_back(transient ? 2.0 * pressure : pressure);
-    series.sigma_xy.push_back(transient ? 0.0 : -mu * pressure);
-    series.coordination_deficit.push_back(transient ? 0.0 : deficit);
+    series.strain().push_back(0.01 * static_cast<double>(t));
+    series.sigma_xx().push_back(pressure);
+    series.sigma_yy().push_back(transient ? 2.0 * pressure : pressure);
+    series.sigma_xy().push_back(transient ? 0.0 : -mu * pressure);
+    series.coordination_deficit().push_back(transient ? 0.0 : deficit);
   }
   return series;
 }

@@ -1,12 +1,13 @@
 #pragma once
 // A short real shear run of the kernel turned into what the reducer reads from a store: the run
-// table's parameters (ShearRun) and the recorded series (ShearSeries), through the engine's own
-// mapping of kernel observables to store columns (engine/store/recorded_series.hpp).
+// table's parameters (ShearRun) and the recorded series (store/recorded_series.hpp), through the
+// engine's own run driver (engine/farm/run_driver.hpp) and mapping of kernel observables to store
+// columns.
 
 #include <string_view>
 
 #include "engine/campaign/dislocation_speeds.hpp"
-#include "engine/store/recorded_series.hpp"
+#include "engine/farm/run_driver.hpp"
 #include "kernel/bicrystal.hpp"
 #include "kernel/simulation.hpp"
 #include "reduce/shear_run.hpp"
@@ -15,16 +16,9 @@ namespace orowan::reduce::test {
 
 struct ShearedCrystal {
   ShearRun run;
-  ShearSeries series;
+  RecordedSeries series;
   bool failed = false;
 };
-
-inline const std::vector<double>& column(const engine::RecordedSeries& recorded,
-                                         std::string_view name) {
-  for (std::size_t k = 0; k < engine::observable_count; ++k)
-    if (store_layout::observables[k] == name) return recorded.columns[k];
-  throw std::logic_error("no observable " + std::string(name));
-}
 
 // Relaxes `scene` for `relaxation_steps`, shears it for `shear_steps` recording every
 // `record_interval`.
@@ -34,10 +28,9 @@ inline ShearedCrystal shear_crystal(const kernel::Scene& scene, kernel::ShearSet
   simulation.start_relaxation();
   simulation.advance(relaxation_steps);
   simulation.start_shear(shear);
-  engine::RecordedSeries recorded;
-  simulation.advance(shear_steps, record_interval,
-                     [&](const kernel::Observables& o) { recorded.append(o); });
   ShearedCrystal result;
+  engine::drive_run(simulation, {.steps = shear_steps, .record_interval = record_interval},
+                    &result.series);
   result.failed = simulation.failure().has_value();
   const kernel::BicrystalGeometry geometry =
       kernel::bicrystal_geometry(scene.shape, scene.material);
@@ -56,18 +49,6 @@ inline ShearedCrystal shear_crystal(const kernel::Scene& scene, kernel::ShearSet
   run.length = geometry.box.length;
   run.height = geometry.box.height;
   run.depth = scene.material.diameter;
-  ShearSeries& s = result.series;
-  s.strain = column(recorded, "strain");
-  s.sigma_xx = column(recorded, "sigma_xx");
-  s.sigma_yy = column(recorded, "sigma_yy");
-  s.sigma_xy = column(recorded, "sigma_xy");
-  s.sigma_yx = column(recorded, "sigma_yx");
-  s.coordination_deficit = column(recorded, "coordination_deficit");
-  s.wall_force_x = column(recorded, "wall_force_x");
-  s.kinetic_energy = column(recorded, "kinetic_energy");
-  s.rotational_kinetic_energy = column(recorded, "rotational_kinetic_energy");
-  s.dislocation_count = column(recorded, "dislocation_count");
-  s.core_x = column(recorded, "core_x");
   return result;
 }
 

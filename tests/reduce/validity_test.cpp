@@ -32,8 +32,9 @@ kernel::Scene scene_of(double alpha, double restitution, double time_step) {
 }
 
 Validity verdict_of(const ShearedCrystal& crystal) {
-  const std::size_t begin = stats::steady_window_begin(crystal.series.sigma_yy.size(), 0.5);
-  const stats::SteadyValue ratio = stats::steady_ratio(crystal.series.sigma_xy, crystal.series.sigma_yy, 0.5);
+  const std::size_t begin = stats::steady_window_begin(crystal.series.sigma_yy().size(), 0.5);
+  const stats::SteadyValue ratio =
+      stats::steady_ratio(crystal.series.sigma_xy(), crystal.series.sigma_yy(), 0.5);
   const Validity v =
       assess_validity(crystal.run, crystal.series, begin, -ratio.mean, kernel::Material{});
   std::printf(

@@ -1,4 +1,4 @@
-// Block averaging (reduce/block_average.hpp) against AR(1) noise, whose standard error of the
+// Block averaging (stats/block_average.hpp) against AR(1) noise, whose standard error of the
 // mean is known exactly (tests/reduce/ar1.hpp).
 
 #include "stats/block_average.hpp"

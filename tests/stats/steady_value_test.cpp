@@ -1,5 +1,5 @@
 // Steady values over the final window and the delta-method error of a ratio of means
-// (reduce/steady_value.hpp).
+// (stats/steady_value.hpp).
 
 #include "stats/steady_value.hpp"
 

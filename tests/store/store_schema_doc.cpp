@@ -55,6 +55,10 @@ std::string tables() {
         "`/results/runs/` parameters, columns [run], written at creation:", schema::run_parameters);
   table(out, "`/results/runs/` state, columns [run], written by the master:", schema::run_state);
   table(out, "`/provenance/runs/` columns [run]:", schema::provenance_runs);
+  table(out,
+        "`/provenance/runs/` phase times, columns [run] (NaN unless the run was timed with "
+        "`--profile`):",
+        schema::provenance_phase_seconds);
   table(out, "`/results/series/` float64 [run, record], one row per shear run:", schema::series);
   table(out, "`/results/relaxed/` [run, particle] and `/results/final/` [run, particle]:",
         schema::particle_fields);
