@@ -96,7 +96,9 @@ PY
 
 # `orowan status` tells converged runs from the others (4 shear runs, all stopped early).
 "$OROWAN" status crashed.h5 >status.log || { cat status.log; fail "orowan status"; }
-[[ $(grep -c " converged " status.log) == 4 ]] || { cat status.log; fail "status: converged runs"; }
+# (Counted in the run list: the group table above it has a `converged` column.)
+[[ $(grep -cE "^ +[0-9]+  [0-9a-f]{16} .* converged " status.log) == 4 ]] ||
+  { cat status.log; fail "status: converged runs"; }
 
 # Another target on the same store: a foreign campaign.
 sed 's/target_relative_error: 0.05/target_relative_error: 0.02/' "$campaign" >tighter.yaml
