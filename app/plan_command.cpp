@@ -18,16 +18,19 @@
 #include <thread>
 
 #include "app/commands.hpp"
+#include "app/duration_text.hpp"
 #include "app/logging.hpp"
 #include "app/output_location.hpp"
+#include "app/spin_warning.hpp"
+#include "app/wrapped_text.hpp"
 #include "engine/campaign/campaign.hpp"
 #include "engine/campaign/cost_model.hpp"
 #include "engine/campaign/expected_cost.hpp"
 #include "engine/campaign/job_shape.hpp"
 #include "engine/campaign/kernel_speed_calibration.hpp"
+#include "engine/campaign/memory_estimate.hpp"
 #include "engine/campaign/run_plan.hpp"
 #include "engine/campaign/schedule_estimate.hpp"
-#include "engine/campaign/spin_stability.hpp"
 #include "engine/store/store_size.hpp"
 
 namespace orowan::app {
@@ -45,10 +48,7 @@ struct PlanOptions {
 };
 
 std::string duration(double seconds) {
-  if (seconds < 120.0) return fmt::format("{:.1f} s", seconds);
-  if (seconds < 2.0 * 3600.0) return fmt::format("{:.1f} min", seconds / 60.0);
-  if (seconds < 3.0 * 86400.0) return fmt::format("{:.1f} h", seconds / 3600.0);
-  return fmt::format("{:.1f} days", seconds / 86400.0);
+  return duration_text(seconds);
 }
 
 std::string describe(const engine::PlannedRun& run) {
@@ -206,6 +206,40 @@ void print_time_steps(const engine::Campaign& campaign, const engine::RunPlan& p
       total_cost(plan) / 3600.0, fixed_cost / 3600.0, total_cost(plan) / fixed_cost);
 }
 
+std::string megabytes(double bytes) {
+  if (bytes >= 1e9) return fmt::format("{:.3g} GB", bytes / 1e9);
+  if (bytes >= 1e6) return fmt::format("{:.3g} MB", bytes / 1e6);
+  return fmt::format("{:.3g} kB", bytes / 1e3);
+}
+
+// The memory of one rank (engine/campaign/memory_estimate.hpp): a worker at the plan's most
+// demanding run, term by term, the master, and what the launch line's ranks and a serial run
+// hold in all.
+void print_memory(const PlanOptions& options, const engine::RunPlan& plan) {
+  const engine::PlannedRun& run = plan.runs[engine::most_demanding_run(plan)];
+  const engine::MemoryEstimate worker = engine::worker_memory(run, plan.runs.size());
+  const engine::MemoryEstimate master = engine::master_memory(plan);
+  fmt::print("memory per rank: worker up to {}, master {} (engine/campaign/memory_estimate.hpp)\n",
+             megabytes(worker.total_bytes()), megabytes(master.total_bytes()));
+  std::vector<std::string> words = {fmt::format("worker at {}:", describe(run))};
+  for (std::size_t k = 0; k < worker.terms.size(); ++k) {
+    words.push_back(fmt::format("{} {}{}", worker.terms[k].name, megabytes(worker.terms[k].bytes),
+                                k + 1 < worker.terms.size() ? "," : ""));
+  }
+  std::string indent = "  ";
+  for (const std::string& line : wrapped_lines(words, 88, "")) {
+    fmt::print("{}{}\n", indent, line);
+    indent = "    ";
+  }
+  // Serially one process is the master and the worker: the process and the plan count once.
+  const double shared = worker.terms[0].bytes + worker.terms[1].bytes;
+  fmt::print(
+      "  in all: {} for the {} ranks of the launch line below; {} for `orowan run` without "
+      "mpirun (one process)\n",
+      megabytes(master.total_bytes() + options.cores * worker.total_bytes()), options.cores + 1,
+      megabytes(master.total_bytes() + worker.total_bytes() - shared));
+}
+
 void print_plan(const PlanOptions& options, const engine::Campaign& campaign,
                 const engine::RunPlan& plan, const engine::KernelSpeed& speed) {
   double relaxation_particle_steps = 0.0, shear_particle_steps = 0.0;
@@ -234,7 +268,7 @@ void print_plan(const PlanOptions& options, const engine::Campaign& campaign,
   if (expected) print_expected_cost(*expected);
   print_by_size(plan, expected);
   print_time_steps(campaign, plan);
-  if (const std::string spin = engine::describe_spin_instability(campaign); !spin.empty())
+  if (const std::string spin = spin_warning_block(campaign); !spin.empty())
     spdlog::warn("{}", spin);
 
   const engine::ScheduleEstimate schedule = engine::estimate_schedule(plan, options.cores);
@@ -251,6 +285,8 @@ void print_plan(const PlanOptions& options, const engine::Campaign& campaign,
   fmt::print("store size:      {}, allocated at creation (it does not grow as runs finish)\n",
              megabytes >= 1e3 ? fmt::format("{:.3g} GB", megabytes / 1e3)
                               : fmt::format("{:.3g} MB", megabytes));
+
+  print_memory(options, plan);
 
   fmt::print("\nlaunch on {} core{}:  mpirun -np {} orowan run {}\n", options.cores,
              options.cores == 1 ? "" : "s", options.cores + 1, campaign.source_path);

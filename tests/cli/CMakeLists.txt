@@ -3,7 +3,8 @@
 # any work, and the installed tree. Bash drivers in the style of tests/engine/*.sh, each in its
 # own temporary directory (tests/engine/campaign_test_lib.sh).
 string(REPLACE ";" " " OROWAN_CLI_MPIEXEC_FLAG_TEXT "${OROWAN_MPIEXEC_FLAGS}")
-foreach(test not_a_store log_color diagnostics output_paths status_json status_groups)
+foreach(test not_a_store log_color diagnostics output_paths status_json status_groups plan_warning
+             plan_memory)
   add_test(NAME cli_${test}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${test}_test.sh $<TARGET_FILE:orowan>
                    ${MPIEXEC_EXECUTABLE} "${OROWAN_CLI_MPIEXEC_FLAG_TEXT}")
