@@ -6,7 +6,8 @@
 #   - `--where` selects exactly the runs h5py selects (AND across filters, OR across values);
 #     a bad filter or `--by` axis exits 2 naming the option and what it expects;
 #   - the timing: on a partly done store (made from the finished one with h5py) the ETA is
-#     finite, positive and from the measured throughput; on the finished store there is none.
+#     finite, positive and from the measured throughput; on the finished store there is none;
+#     before any run has ended it is the cost model's over the runs in flight, or unknown.
 # Usage: status_groups_test.sh OROWAN MPIEXEC "MPIEXEC_FLAGS"
 OROWAN=$1 MPIEXEC=$2 MPIEXEC_FLAGS=$3
 source "$(dirname "$0")/../engine/campaign_test_lib.sh"
@@ -92,6 +93,44 @@ for store, report in ((sys.argv[1], sys.argv[2]), (sys.argv[3], sys.argv[4])):
         assert timing["eta_basis"] == "measured throughput", timing
         assert timing["remaining_runs"] == len(state) - finished, timing
 print("group counts and timing agree with h5py")
+PY
+
+# Before any run has ended there is no measured throughput: the ETA is the cost model's, over
+# the runs in flight while a campaign runs (a lock naming this live shell stands for one),
+# else unknown with the core-hours left.
+cp grid.h5 fresh.h5
+"$PYTHON" - fresh.h5 <<'PY' || fail "making the store where nothing has ended"
+import sys, h5py
+with h5py.File(sys.argv[1], "r+", locking=False) as f:
+    runs, prov = f["results/runs"], f["provenance/runs"]
+    n = len(runs["status"])
+    runs["status"][:] = [1, 1] + [0] * (n - 2)
+    runs["steps_done"][:] = [200, 200] + [0] * (n - 2)
+    runs["stop_reason"][:] = [b""] * n
+    prov["finished_utc"][:] = [b""] * n
+PY
+"$OROWAN" status fresh.h5 >fresh.txt 2>>err.txt || fail "status (nothing ended)"
+grep -q "^eta       unknown: no run has ended and no campaign runs; the cost model puts the 52 runs" \
+  fresh.txt || { cat fresh.txt; fail "no unknown ETA"; }
+"$OROWAN" status fresh.h5 --json >fresh.json 2>>err.txt || fail "status --json (nothing ended)"
+printf 'host %s\npid %s\n' "$(hostname)" "$$" >fresh.h5.lock
+"$OROWAN" status fresh.h5 >live.txt 2>>err.txt || fail "status (running)"
+grep -qE "^eta       .* by the cost model \(.* left in 52 runs over the runs in flight" live.txt ||
+  { cat live.txt; fail "no cost-model ETA"; }
+"$OROWAN" status fresh.h5 --json >live.json 2>>err.txt || fail "status --json (running)"
+rm fresh.h5.lock
+"$PYTHON" - fresh.json live.json <<'PY' || fail "ETA before any run has ended"
+import json, math, sys
+idle, live = (json.load(open(name)) for name in sys.argv[1:3])
+for status in idle, live:
+    timing = status["timing"]
+    assert timing["ended_runs"] == 0 and timing["first_start_utc"] is None, timing
+    assert timing["runs_per_hour"] is None and timing["remaining_core_seconds"] > 0, timing
+assert idle["timing"]["eta_seconds"] is None and idle["timing"]["eta_basis"] == "unknown"
+assert live["campaign_running"] and live["counts"]["running"] == 2, live["counts"]
+eta = live["timing"]["eta_seconds"]
+assert live["timing"]["eta_basis"] == "cost model" and math.isfinite(eta) and eta > 0, live["timing"]
+assert math.isclose(eta, live["timing"]["remaining_core_seconds"] / 2), live["timing"]
 PY
 
 # Filters: exactly the rows h5py selects.
