@@ -206,7 +206,7 @@ void print_time_steps(const engine::Campaign& campaign, const engine::RunPlan& p
       total_cost(plan) / 3600.0, fixed_cost / 3600.0, total_cost(plan) / fixed_cost);
 }
 
-std::string megabytes(double bytes) {
+std::string byte_size(double bytes) {
   if (bytes >= 1e9) return fmt::format("{:.3g} GB", bytes / 1e9);
   if (bytes >= 1e6) return fmt::format("{:.3g} MB", bytes / 1e6);
   return fmt::format("{:.3g} kB", bytes / 1e3);
@@ -220,10 +220,10 @@ void print_memory(const PlanOptions& options, const engine::RunPlan& plan) {
   const engine::MemoryEstimate worker = engine::worker_memory(run, plan.runs.size());
   const engine::MemoryEstimate master = engine::master_memory(plan);
   fmt::print("memory per rank: worker up to {}, master {} (engine/campaign/memory_estimate.hpp)\n",
-             megabytes(worker.total_bytes()), megabytes(master.total_bytes()));
+             byte_size(worker.total_bytes()), byte_size(master.total_bytes()));
   std::vector<std::string> words = {fmt::format("worker at {}:", describe(run))};
   for (std::size_t k = 0; k < worker.terms.size(); ++k) {
-    words.push_back(fmt::format("{} {}{}", worker.terms[k].name, megabytes(worker.terms[k].bytes),
+    words.push_back(fmt::format("{} {}{}", worker.terms[k].name, byte_size(worker.terms[k].bytes),
                                 k + 1 < worker.terms.size() ? "," : ""));
   }
   std::string indent = "  ";
@@ -231,13 +231,11 @@ void print_memory(const PlanOptions& options, const engine::RunPlan& plan) {
     fmt::print("{}{}\n", indent, line);
     indent = "    ";
   }
-  // Serially one process is the master and the worker: the process and the plan count once.
-  const double shared = worker.terms[0].bytes + worker.terms[1].bytes;
   fmt::print(
       "  in all: {} for the {} ranks of the launch line below; {} for `orowan run` without "
       "mpirun (one process)\n",
-      megabytes(master.total_bytes() + options.cores * worker.total_bytes()), options.cores + 1,
-      megabytes(master.total_bytes() + worker.total_bytes() - shared));
+      byte_size(master.total_bytes() + options.cores * worker.total_bytes()), options.cores + 1,
+      byte_size(engine::serial_memory(plan).total_bytes()));
 }
 
 void print_plan(const PlanOptions& options, const engine::Campaign& campaign,

@@ -128,4 +128,11 @@ MemoryEstimate master_memory(const RunPlan& plan) {
   return estimate;
 }
 
+MemoryEstimate serial_memory(const RunPlan& plan) {
+  MemoryEstimate estimate = worker_memory(plan.runs[most_demanding_run(plan)], plan.runs.size());
+  for (const MemoryTerm& term : master_memory(plan).terms)
+    if (term.name != "process" && term.name != "plan") estimate.terms.push_back(term);
+  return estimate;
+}
+
 }  // namespace orowan::engine

@@ -45,4 +45,8 @@ std::size_t most_demanding_run(const RunPlan& plan);
 // The master (rank 0): the plan, the run table and its bookkeeping, the store's metadata.
 MemoryEstimate master_memory(const RunPlan& plan);
 
+// `orowan run` without mpirun: one process is the master and a worker at the most demanding
+// run (the process and the plan counted once).
+MemoryEstimate serial_memory(const RunPlan& plan);
+
 }  // namespace orowan::engine

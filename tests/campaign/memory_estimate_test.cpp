@@ -68,6 +68,11 @@ TEST(MemoryEstimate, OnlyShearRunsHoldASeriesAndTheLargestRunIsFound) {
   plan.relaxation_count = 1;
   EXPECT_EQ(most_demanding_run(plan), 1u);
   EXPECT_GT(master_memory(plan).total_bytes(), process_bytes);
+  // One process serially: the process and the plan once, the master's own terms added.
+  const double worker = worker_memory(plan.runs[1], plan.runs.size()).total_bytes();
+  const double master = master_memory(plan).total_bytes();
+  const double plan_bytes = master - process_bytes - 3 * 300.0 - 4e6;
+  EXPECT_NEAR(serial_memory(plan).total_bytes(), worker + master - process_bytes - plan_bytes, 1.0);
 }
 
 }  // namespace
