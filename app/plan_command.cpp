@@ -21,8 +21,8 @@
 #include "app/duration_text.hpp"
 #include "app/logging.hpp"
 #include "app/output_location.hpp"
-#include "app/spin_warning.hpp"
-#include "app/wrapped_text.hpp"
+#include "engine/campaign/spin_warning.hpp"
+#include "support/wrapped_text.hpp"
 #include "engine/campaign/campaign.hpp"
 #include "engine/campaign/cost_model.hpp"
 #include "engine/campaign/expected_cost.hpp"
@@ -227,7 +227,7 @@ void print_memory(const PlanOptions& options, const engine::RunPlan& plan) {
                                 k + 1 < worker.terms.size() ? "," : ""));
   }
   std::string indent = "  ";
-  for (const std::string& line : wrapped_lines(words, 88, "")) {
+  for (const std::string& line : support::wrapped_lines(words, 88, "")) {
     fmt::print("{}{}\n", indent, line);
     indent = "    ";
   }
@@ -266,7 +266,7 @@ void print_plan(const PlanOptions& options, const engine::Campaign& campaign,
   if (expected) print_expected_cost(*expected);
   print_by_size(plan, expected);
   print_time_steps(campaign, plan);
-  if (const std::string spin = spin_warning_block(campaign); !spin.empty())
+  if (const std::string spin = engine::spin_warning_block(campaign); !spin.empty())
     spdlog::warn("{}", spin);
 
   const engine::ScheduleEstimate schedule = engine::estimate_schedule(plan, options.cores);

@@ -32,23 +32,4 @@ std::vector<SpinUnstableGroup> spin_unstable_groups(const Campaign& campaign) {
   return groups;
 }
 
-std::string describe_spin_instability(const Campaign& campaign) {
-  const std::vector<SpinUnstableGroup> groups = spin_unstable_groups(campaign);
-  if (groups.empty()) return {};
-  std::size_t runs = 0;
-  std::string where;
-  for (const SpinUnstableGroup& group : groups) {
-    runs += group.shear_runs;
-    where += fmt::format("{}alpha {} e {} (dt_spin {:.3g} s)", where.empty() ? "" : ", ",
-                         group.alpha, group.restitution, group.bound);
-  }
-  return fmt::format(
-      "{} frictional shear runs have time_step {:.3g} s above the spin stability bound of their "
-      "stick contacts (kernel/stability.hpp): {}; they run (the Coulomb cap keeps them from "
-      "blowing up) but their contacts slide where they should stick, biasing mu_b "
-      "(bench/accuracy.md); `time_step: {{max: ..., policy: stable}}` gives each run a stable "
-      "step",
-      runs, campaign.time_step.max, where);
-}
-
 }  // namespace orowan::engine

@@ -25,8 +25,6 @@ struct SpinUnstableGroup {
 // has frictional runs (mu_p > 0); empty otherwise.
 std::vector<SpinUnstableGroup> spin_unstable_groups(const Campaign& campaign);
 
-// One line for the log and the plan, e.g. "780 frictional shear runs exceed the spin stability
-// bound: alpha 0.05 e 0.2 (dt_spin 8.73e-06 s), ..."; empty if there are none.
-std::string describe_spin_instability(const Campaign& campaign);
+// The warning for a person: engine/campaign/spin_warning.hpp.
 
 }  // namespace orowan::engine

@@ -12,7 +12,7 @@
 #include "engine/campaign/campaign.hpp"
 #include "engine/campaign/campaign_compatibility.hpp"
 #include "engine/campaign/run_plan.hpp"
-#include "engine/campaign/spin_stability.hpp"
+#include "engine/campaign/spin_warning.hpp"
 #include "engine/checkpoint/checkpoint_file.hpp"
 #include "engine/farm/bookkeeper.hpp"
 #include "engine/farm/farm.hpp"
@@ -179,7 +179,7 @@ CampaignRunResult run_campaign(const CampaignRunOptions& options, MPI_Comm world
     spdlog::info("campaign '{}': {} runs ({} relaxations, {} shear runs) into {} on {} rank(s)",
                  campaign.name, plan.runs.size(), plan.relaxation_count, plan.shear_count(),
                  store_path, communicator.size());
-    if (const std::string spin = describe_spin_instability(campaign); !spin.empty())
+    if (const std::string spin = spin_warning_block(campaign); !spin.empty())
       spdlog::warn("{}", spin);
     if (communicator.size() > 1) {
       spdlog::info(

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace orowan::app {
+namespace orowan::support {
 
 // `words` are kept whole: one may hold spaces ("30 MB,") that never end a line.
 inline std::vector<std::string> wrapped_lines(const std::vector<std::string>& words,
@@ -32,4 +32,4 @@ inline std::vector<std::string> wrapped_lines(const std::string& text, std::size
   return wrapped_lines(words, width, indent);
 }
 
-}  // namespace orowan::app
+}  // namespace orowan::support
