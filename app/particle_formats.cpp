@@ -36,9 +36,10 @@ void write_extended_xyz(std::ostream& out, const ParticleFrame& frame) {
   fmt::print(out,
              "Lattice=\"{} 0 0 0 {} 0 0 0 {}\" Origin=\"0 {} {}\" "
              "pbc=\"T F F\" Properties=type:I:1:pos:R:3:velo:R:3:omega:R:1:radius:R:1:"
-             "contacts:I:1 run=\"{}\" state={} step={} time_step={} units=SI\n",
+             "contacts:I:1 run=\"{}\" state={} step={} time_step={}{} units=SI\n",
              frame.length, y_high - y_low, d, y_low, -0.5 * d, frame.run_id, frame.state_name,
-             frame.step, frame.time_step);
+             frame.step, frame.time_step,
+             std::isnan(frame.strain) ? std::string() : fmt::format(" strain={}", frame.strain));
   for (std::size_t i = 0; i < s.size(); ++i) {
     fmt::print(out, "{} {} {} 0 {} {} 0 {} {} {}\n", static_cast<int>(particle_type(frame, i)),
                s.x[i], s.y[i], s.vx[i], s.vy[i], s.omega[i], 0.5 * d, s.contacts[i]);

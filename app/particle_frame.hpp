@@ -3,6 +3,7 @@
 // rows and where in the run it was taken. Written by particle_formats.hpp.
 
 #include <cstddef>
+#include <limits>
 #include <string>
 
 #include "engine/store/particle_state.hpp"
@@ -19,7 +20,9 @@ struct ParticleFrame {
   long step = 0;                      // steps of the run when the state was stored
   double time_step = 0.0;             // [s]
   std::string run_id;
-  std::string state_name;  // "relaxed" or "final"
+  std::string state_name;  // "relaxed", "final" or "snapshot_<k>"
+  // Snapshots only: the shear strain at which it was taken (NaN: not written to the file).
+  double strain = std::numeric_limits<double>::quiet_NaN();
 };
 
 // LAMMPS atom types of the exported scene (reference/lammps_data_file.hpp uses the same).

@@ -22,6 +22,8 @@ inline constexpr const char* runs = "/results/runs";
 inline constexpr const char* series = "/results/series";
 inline constexpr const char* relaxed = "/results/relaxed";
 inline constexpr const char* final_state = "/results/final";
+// Present only in stores of campaigns with protocol.snapshot_interval.
+inline constexpr const char* snapshots = "/results/snapshots";
 inline constexpr const char* provenance = "/provenance";
 inline constexpr const char* provenance_runs = "/provenance/runs";
 // Attribute of /provenance: the git commit of the build that created the store.
@@ -46,6 +48,8 @@ inline constexpr const char* target_relative_error = "adaptive_target_relative_e
 inline constexpr const char* min_strain = "adaptive_min_strain";
 inline constexpr const char* check_interval = "adaptive_check_interval";
 inline constexpr const char* window_fraction = "adaptive_window_fraction";
+// Present only for a campaign with snapshots.
+inline constexpr const char* snapshot_interval = "snapshot_interval";
 }  // namespace campaign_attribute
 
 // Widths of the fixed-length string columns [bytes] (store_schema.hpp).

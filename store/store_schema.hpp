@@ -42,6 +42,7 @@ inline constexpr std::size_t utc_width = 32;
 inline constexpr std::string_view run_dimension = "run";
 inline constexpr std::string_view record_dimension = "record";
 inline constexpr std::string_view particle_dimension = "particle";
+inline constexpr std::string_view snapshot_dimension = "snapshot";
 
 // The scales themselves, one per dimension of each group (values: docs/store.md).
 inline constexpr Dataset run_scale = {run_dimension,
@@ -68,6 +69,15 @@ inline constexpr Dataset particle_scale = {
     "particle index",
     "index of the particle: bottom wall, mobile rows bottom to top, top wall; + 1 is the LAMMPS "
     "atom id (dimension scale `particle`)"};
+
+inline constexpr Dataset snapshot_scale = {
+    snapshot_dimension,
+    Type::int64,
+    0,
+    -1,
+    "1",
+    "snapshot index",
+    "snapshot k, taken at step (k + 1) snapshot_interval (dimension scale `snapshot`)"};
 
 // /campaign/yaml: a string scalar of the campaign file's length.
 inline constexpr Dataset campaign_yaml = {
@@ -208,6 +218,17 @@ inline constexpr std::array particle_fields = {
             "touching neighbours, walls included; -1 beyond the run's particle_count"},
 };
 inline constexpr std::size_t real_particle_field_count = particle_fields.size() - 1;
+
+// /results/snapshots/<name> [run, snapshot] (only with protocol.snapshot_interval): where in
+// its shear each snapshot of a run was taken; beside them the particle_fields above as
+// [run, snapshot, particle].
+inline constexpr std::array snapshot_times = {
+    Dataset{"step", Type::int64, 0, -1, "1", "snapshot step",
+            "steps since the start of the shear; -1 for a snapshot the run did not take"},
+    Dataset{"strain", Type::float64, 0, nan, "1", "snapshot strain",
+            "shear strain at the snapshot, the series' strain at the same step"},
+    Dataset{"time", Type::float64, 0, nan, "s", "snapshot time", "step dt since the shear began"},
+};
 
 // The names of a table's datasets, in its order.
 template <std::size_t N>

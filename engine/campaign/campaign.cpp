@@ -81,7 +81,7 @@ const std::vector<ExpectedKey> top_keys = {
     {"time_step", "the time step dt [s], or a map: max, policy (fixed or stable), safety"},
     {"protocol",
      "a map: relaxation_steps, shear_steps, record_interval, checkpoint_interval and, "
-     "optionally, adaptive_stop"},
+     "optionally, adaptive_stop and snapshot_interval"},
     {"grid", "a map: sizes, alpha, shear_rate, friction, restitution (or a list of such maps)"},
 };
 const std::vector<ExpectedKey> time_step_keys = {
@@ -103,6 +103,10 @@ const std::vector<ExpectedKey> protocol_keys = {
     {"adaptive_stop",
      "a map: target_relative_error, min_strain, check_interval, window_fraction (optional: "
      "without it every shear run takes shear_steps)",
+     /*optional=*/true},
+    {"snapshot_interval",
+     "steps between two stored configurations of a shear run, a multiple of record_interval "
+     "(optional: without it no snapshots are kept)",
      /*optional=*/true},
 };
 const std::vector<ExpectedKey> adaptive_stop_keys = {
@@ -195,6 +199,19 @@ Protocol read_protocol(const YamlFields& fields, const YAML::Node& node) {
       fields.whole_number(node["checkpoint_interval"], "protocol.checkpoint_interval", at_least(1));
   if (node["adaptive_stop"]) {
     protocol.adaptive_stop = read_adaptive_stop(fields, node["adaptive_stop"], protocol);
+  }
+  if (node["snapshot_interval"]) {
+    const long record_interval = protocol.record_interval;
+    protocol.snapshot_interval = fields.whole_number(
+        node["snapshot_interval"], "protocol.snapshot_interval",
+        [record_interval, shear_steps](const long& value) -> std::optional<std::string> {
+          if (value >= 1 && value % record_interval == 0 && value <= shear_steps)
+            return std::nullopt;
+          return fmt::format(
+              "must be a positive multiple of protocol.record_interval = {}, at most "
+              "protocol.shear_steps = {} (a snapshot falls on a recorded step)",
+              record_interval, shear_steps);
+        });
   }
   return protocol;
 }

@@ -49,6 +49,9 @@ struct Protocol {
   long record_interval = 0;      // steps between two recorded observables (shear runs)
   long checkpoint_interval = 0;  // steps between two checkpoints of a running run
   std::optional<AdaptiveStop> adaptive_stop;  // absent: every shear run takes shear_steps
+  // Steps between two stored configurations of a shear run (engine/store/snapshot_series.hpp),
+  // a positive multiple of record_interval, <= shear_steps; absent: no snapshots are kept.
+  std::optional<long> snapshot_interval;
   bool operator==(const Protocol&) const = default;
 };
 

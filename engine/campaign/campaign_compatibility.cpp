@@ -25,6 +25,10 @@ std::string show(const TimeStep& time_step) {
   if (time_step.policy == TimeStepPolicy::fixed) return fmt::format("{}", time_step.max);
   return fmt::format("{{max: {}, policy: stable, safety: {}}}", time_step.max, time_step.safety);
 }
+std::string show(const std::optional<long>& snapshot_interval) {
+  if (!snapshot_interval) return "none (no snapshots)";
+  return fmt::format("{}", *snapshot_interval);
+}
 std::string show(const std::optional<AdaptiveStop>& stop) {
   if (!stop) return "none (fixed-length runs)";
   return fmt::format(
@@ -104,6 +108,9 @@ CampaignComparison compare_campaigns(const Campaign& stored, const Campaign& req
   // Where runs stop is part of their results: another rule is another campaign.
   fixed.compare("protocol.adaptive_stop", stored.protocol.adaptive_stop,
                 requested.protocol.adaptive_stop);
+  // The snapshots a store holds are laid out by their interval when it is created.
+  fixed.compare("protocol.snapshot_interval", stored.protocol.snapshot_interval,
+                requested.protocol.snapshot_interval);
   if (fixed.difference()) {
     return {CampaignRelation::foreign,
             *fixed.difference() + " (only new grid values may be added to a stored campaign)"};

@@ -121,6 +121,11 @@ std::string campaign_identity_text(const Campaign& campaign) {
   add(text, "record_interval", campaign.protocol.record_interval);
   add(text, "checkpoint_interval", campaign.protocol.checkpoint_interval);
   add_adaptive_stop(text, campaign.protocol.adaptive_stop);
+  // Added only when set, so that campaigns without snapshots keep their hashes. Snapshots do
+  // not change what a run computes, only what is kept of it, so they stay out of run ids.
+  if (campaign.protocol.snapshot_interval) {
+    add(text, "snapshot_interval", *campaign.protocol.snapshot_interval);
+  }
   for (std::size_t g = 0; g < campaign.grids.size(); ++g) {
     const Grid& grid = campaign.grids[g];
     if (g > 0) text += fmt::format("grid {}\n", g);  // one grid hashes as it always did

@@ -76,6 +76,7 @@ RunPlan plan_runs(const Campaign& campaign) {
     run.record_interval = protocol.record_interval;
     run.checkpoint_interval = protocol.checkpoint_interval;
     run.adaptive_stop = protocol.adaptive_stop;
+    run.snapshot_interval = protocol.snapshot_interval.value_or(0);
     run.id = shear_id(run.scene, run.shear, protocol);
     run.estimated_cost = estimated_core_seconds(run);
     if (shear_ids.insert(run.id).second) shear_runs.emplace_back(relaxation, run);

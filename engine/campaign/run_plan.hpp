@@ -28,6 +28,8 @@ struct PlannedRun {
   long checkpoint_interval = 0;
   // Shear runs only: the rule that may end them before `steps` (absent: fixed length).
   std::optional<AdaptiveStop> adaptive_stop;
+  // Shear runs only: steps between two snapshots, in this run's steps (0: none).
+  long snapshot_interval = 0;
   std::size_t relaxation_index = 0;  // shear runs: index (in the plan) of their relaxation
   double estimated_cost = 0.0;       // cost model: expected core-seconds
 };

@@ -43,6 +43,10 @@ RunTiming run_timing(const Campaign& campaign, const kernel::Scene& scene, doubl
     protocol.adaptive_stop->check_interval =
         written.adaptive_stop->check_interval / written.record_interval * record_interval;
   }
+  if (protocol.snapshot_interval) {
+    protocol.snapshot_interval =
+        *written.snapshot_interval / written.record_interval * record_interval;
+  }
   timing.time_step =
       max * static_cast<double>(written.record_interval) / static_cast<double>(record_interval);
   return timing;

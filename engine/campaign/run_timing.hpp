@@ -10,9 +10,10 @@
 //             dt = max record_interval / record_interval',
 //         and every other step count is scaled by f = record_interval' / record_interval
 //         (relaxation, shear and checkpoint steps rounded to the nearest step, the adaptive
-//         check interval kept a whole number of record intervals). So the run records at the
-//         same simulated times, hence at the same strains, as a run at max, and covers the same
-//         relaxation and shear time to within one step. Scaling the counts (rather than
+//         check interval and the snapshot interval kept whole numbers of record intervals). So
+//         the run records and takes its snapshots at the same simulated times, hence at the same
+//         strains, as a run at max, and covers the same relaxation and shear time to within one
+//         step. Scaling the counts (rather than
 //         writing the protocol in seconds) keeps every existing campaign file and run identity
 //         as it was.
 // A relaxation serves the shear runs of its (size, alpha, e) that share its time step: with the

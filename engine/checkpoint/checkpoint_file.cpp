@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <string_view>
 
 #include "hdf5/dataset.hpp"
 #include "hdf5/error.hpp"
@@ -16,7 +17,10 @@ namespace orowan::engine {
 namespace {
 
 constexpr const char* format_name = "orowan-checkpoint";
-constexpr std::int64_t format_version = 2;
+constexpr std::int64_t format_version = 3;
+// Checkpoints written before snapshots existed: read as holding none.
+constexpr std::int64_t format_version_without_snapshots = 2;
+constexpr const char* snapshots_group = "snapshots";
 
 // Makes `path` (a file or a directory) durable before it is relied upon.
 void sync_to_disk(const std::string& path) {
@@ -24,6 +28,68 @@ void sync_to_disk(const std::string& path) {
   if (fd < 0) return;
   ::fsync(fd);
   ::close(fd);
+}
+
+std::string snapshot_path(std::string_view name) {
+  return fmt::format("{}/{}", snapshots_group, name);
+}
+
+// One field of every snapshot, back to back (each snapshot holds the run's particle_count).
+template <class T>
+std::vector<T> joined(const SnapshotSeries& snapshots, std::vector<T> ParticleState::*field) {
+  std::vector<T> values;
+  for (const ParticleState& state : snapshots.states) {
+    values.insert(values.end(), (state.*field).begin(), (state.*field).end());
+  }
+  return values;
+}
+
+// The inverse of `joined`: `values` cut into the snapshots' equal shares.
+template <class T>
+void split(const std::vector<T>& values, std::vector<T> ParticleState::*field,
+           SnapshotSeries& snapshots) {
+  const std::size_t count = snapshots.states.size();
+  const std::size_t particles = count == 0 ? 0 : values.size() / count;
+  for (std::size_t s = 0; s < count; ++s) {
+    const auto first = values.begin() + static_cast<std::ptrdiff_t>(s * particles);
+    snapshots.states[s].*field =
+        std::vector<T>(first, first + static_cast<std::ptrdiff_t>(particles));
+  }
+}
+
+// The names of /snapshots/{step, strain, time}: the store's (store_schema::snapshot_times).
+static_assert(store_schema::snapshot_times.size() == 3);
+constexpr std::string_view step_name = store_schema::snapshot_times[0].name;
+constexpr std::string_view strain_name = store_schema::snapshot_times[1].name;
+constexpr std::string_view time_name = store_schema::snapshot_times[2].name;
+
+void write_snapshots(const hdf5::File& file, const SnapshotSeries& snapshots) {
+  if (snapshots.size() == 0) return;
+  hdf5::write_vector<std::int64_t>(file, snapshot_path(step_name), snapshots.step);
+  hdf5::write_vector<double>(file, snapshot_path(strain_name), snapshots.strain);
+  hdf5::write_vector<double>(file, snapshot_path(time_name), snapshots.time);
+  for (std::size_t k = 0; k < real_particle_fields.size(); ++k) {
+    hdf5::write_vector<double>(file, snapshot_path(store_layout::particle_fields[k]),
+                               joined(snapshots, real_particle_fields[k]));
+  }
+  hdf5::write_vector<std::int64_t>(file, snapshot_path(store_layout::contacts_field),
+                                   joined(snapshots, &ParticleState::contacts));
+}
+
+SnapshotSeries read_snapshots(const hdf5::File& file) {
+  SnapshotSeries snapshots;
+  if (!hdf5::exists(file, snapshots_group)) return snapshots;
+  snapshots.step = hdf5::read_vector<std::int64_t>(file, snapshot_path(step_name));
+  snapshots.strain = hdf5::read_vector<double>(file, snapshot_path(strain_name));
+  snapshots.time = hdf5::read_vector<double>(file, snapshot_path(time_name));
+  snapshots.states.resize(snapshots.step.size());
+  for (std::size_t k = 0; k < real_particle_fields.size(); ++k) {
+    split(hdf5::read_vector<double>(file, snapshot_path(store_layout::particle_fields[k])),
+          real_particle_fields[k], snapshots);
+  }
+  split(hdf5::read_vector<std::int64_t>(file, snapshot_path(store_layout::contacts_field)),
+        &ParticleState::contacts, snapshots);
+  return snapshots;
 }
 
 void write_contents(const std::string& path, const RunCheckpoint& checkpoint) {
@@ -43,6 +109,7 @@ void write_contents(const std::string& path, const RunCheckpoint& checkpoint) {
     hdf5::write_vector<double>(file, fmt::format("series/{}", store_layout::observables[k]),
                                checkpoint.series.columns[k]);
   }
+  write_snapshots(file, checkpoint.snapshots);
   file.close();
 }
 
@@ -90,9 +157,10 @@ std::optional<RunCheckpoint> read_checkpoint_file(const std::string& path,
   if (!std::filesystem::exists(path)) return std::nullopt;
   const hdf5::File file =
       hdf5::File::open(path, hdf5::File::Mode::read_only, hdf5::serial_file_access(false));
-  const bool tagged = hdf5::has_attribute(file, "format") &&
-                      hdf5::read_string_attribute(file, "format") == format_name &&
-                      hdf5::read_integer_attribute(file, "format_version") == format_version;
+  const bool named = hdf5::has_attribute(file, "format") &&
+                     hdf5::read_string_attribute(file, "format") == format_name;
+  const std::int64_t version = named ? hdf5::read_integer_attribute(file, "format_version") : 0;
+  const bool tagged = version == format_version || version == format_version_without_snapshots;
   if (!tagged) throw std::runtime_error(fmt::format("'{}' is not an orowan checkpoint", path));
   RunCheckpoint checkpoint;
   checkpoint.run_id = hdf5::read_string_attribute(file, "run_id");
@@ -112,6 +180,7 @@ std::optional<RunCheckpoint> read_checkpoint_file(const std::string& path,
     checkpoint.series.columns[k] =
         hdf5::read_vector<double>(file, fmt::format("series/{}", store_layout::observables[k]));
   }
+  checkpoint.snapshots = read_snapshots(file);
   return checkpoint;
 }
 

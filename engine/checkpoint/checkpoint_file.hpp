@@ -12,16 +12,20 @@
 // that opens it afterwards (close-to-open consistency of NFS and parallel file systems), which
 // independent MPI-IO writes into the shared store do not guarantee without a sync.
 //
-// Layout: attributes format = "orowan-checkpoint", format_version = 2, run_id, wall_seconds,
+// Layout: attributes format = "orowan-checkpoint", format_version = 3, run_id, wall_seconds,
 // restarts; /reals/<name> float64 and /integers/<name> int64 (kernel::Checkpoint, stored
 // exactly, so a restored run continues bit for bit); /series/<observable> float64 (the records
-// of a shear run so far).
+// of a shear run so far); /snapshots/{step, strain, time} [snapshots] and
+// /snapshots/<particle field> [snapshots x particles] (the snapshots so far, snapshot by
+// snapshot; only in checkpoints of runs that take snapshots). Version 2 (before snapshots)
+// is read too, as a checkpoint without snapshots.
 
 #include <cstdint>
 #include <optional>
 #include <string>
 
 #include "engine/store/recorded_series.hpp"
+#include "engine/store/snapshot_series.hpp"
 #include "kernel/checkpoint.hpp"
 
 namespace orowan::engine {
@@ -30,6 +34,7 @@ struct RunCheckpoint {
   std::string run_id;
   kernel::Checkpoint state;
   RecordedSeries series;      // shear runs: records up to the checkpoint step
+  SnapshotSeries snapshots;   // shear runs with snapshots: those up to the checkpoint step
   double wall_seconds = 0.0;  // compute time spent on the run so far, over all jobs
   std::int64_t restarts = 0;  // times the run was resumed from a checkpoint
 };

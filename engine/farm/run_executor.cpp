@@ -42,6 +42,7 @@ ExecutedRun execute_run(const RunPlan& plan, std::size_t run,
   if (std::optional<RunCheckpoint> checkpoint = read_checkpoint_file(checkpoint_path, planned.id)) {
     simulation.restore(checkpoint->state);
     result.series = std::move(checkpoint->series);
+    result.snapshots = std::move(checkpoint->snapshots);
     wall_before = checkpoint->wall_seconds;
     result.restarts = checkpoint->restarts + 1;
     spdlog::debug("run {}: resumed from its checkpoint at step {}", planned.id, simulation.step());
@@ -59,12 +60,18 @@ ExecutedRun execute_run(const RunPlan& plan, std::size_t run,
     write_checkpoint_file(path, RunCheckpoint{.run_id = planned.id,
                                               .state = simulation.checkpoint(),
                                               .series = result.series,
+                                              .snapshots = result.snapshots,
                                               .wall_seconds = wall_seconds(),
                                               .restarts = result.restarts});
   };
+  // The time of the latest record: a snapshot step is a record step, so it is the snapshot's.
+  double record_time = 0.0;
   const kernel::Simulation::Recorder recorder = [&](const kernel::Observables& observables) {
-    if (shear) result.series.append(observables);
+    if (!shear) return;
+    result.series.append(observables);
+    record_time = observables.time;
   };
+  const long snapshot_interval = shear ? planned.snapshot_interval : 0;
 
   const std::optional<AdaptiveStop> adaptive = shear ? planned.adaptive_stop : std::nullopt;
   const auto last_strain = [&] { return result.series.columns[1].back(); };
@@ -77,6 +84,9 @@ ExecutedRun execute_run(const RunPlan& plan, std::size_t run,
     simulation.advance(1, planned.record_interval, recorder);
     if (simulation.failure()) break;
     const long step = simulation.step();
+    if (is_snapshot_step(snapshot_interval, step)) {
+      result.snapshots.append(step, last_strain(), record_time, particle_state(simulation));
+    }
     if (adaptive && is_check_step(*adaptive, step, planned.steps)) {
       const MuBEstimate estimate = estimate_mu_b(result.series, adaptive->window_fraction);
       if (has_converged(*adaptive, estimate, last_strain())) {

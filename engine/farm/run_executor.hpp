@@ -13,6 +13,10 @@
 // (stopping_rule.hpp) on its recorded series right after each check step, before that step's
 // checkpoint: the decision reads nothing but the series, which checkpoints carry, so a resumed
 // run stops at the same step as an uninterrupted one, on any number of ranks.
+//
+// A shear run with snapshots (PlannedRun::snapshot_interval) takes each right after its step,
+// before that step's stopping check and checkpoint; the checkpoint carries those taken so far,
+// so a resumed run ends with the same snapshots as an uninterrupted one.
 
 #include <cstdint>
 #include <functional>
@@ -25,6 +29,7 @@
 #include "engine/farm/stopping_rule.hpp"
 #include "engine/store/particle_state.hpp"
 #include "engine/store/recorded_series.hpp"
+#include "engine/store/snapshot_series.hpp"
 #include "kernel/failure.hpp"
 
 namespace orowan::engine {
@@ -39,6 +44,7 @@ struct ExecutedRun {
   long steps_done = 0;
   std::optional<kernel::Failure> failure;
   RecordedSeries series;      // shear runs: every record from step 0 on
+  SnapshotSeries snapshots;   // shear runs with a snapshot interval: every snapshot taken
   ParticleState state;        // at the end: relaxed state or final configuration
   double wall_seconds = 0.0;  // over every job that worked on the run
   std::int64_t restarts = 0;

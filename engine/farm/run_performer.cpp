@@ -29,6 +29,7 @@ RunReport perform_run(const Store& store, const RunPlan& plan, std::size_t run,
   if (planned.kind == RunKind::shear) {
     store.series().write(shear_row, executed.series);
     store.final_states().write(shear_row, executed.state);
+    if (store.has_snapshots()) store.snapshots().write(shear_row, executed.snapshots);
   } else {
     store.relaxed().write(run, executed.state);
   }

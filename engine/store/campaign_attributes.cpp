@@ -35,6 +35,10 @@ void write_campaign_attributes(const hdf5::Object& group, const Campaign& campai
     hdf5::write_attribute(group, attribute::check_interval, std::int64_t{adaptive->check_interval});
     hdf5::write_attribute(group, attribute::window_fraction, adaptive->window_fraction);
   }
+  if (protocol.snapshot_interval) {
+    hdf5::write_attribute(group, attribute::snapshot_interval,
+                          std::int64_t{*protocol.snapshot_interval});
+  }
 }
 
 }  // namespace orowan::engine

@@ -2,10 +2,12 @@
 // Per-particle state stored for relaxed states and final configurations (/results/relaxed,
 // /results/final), in the kernel's index order (bottom wall, mobile rows, top wall).
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
 #include "kernel/simulation.hpp"
+#include "store/store_layout.hpp"
 
 namespace orowan::engine {
 
@@ -17,6 +19,12 @@ struct ParticleState {
 
   std::size_t size() const { return x.size(); }
 };
+
+// The float64 members in store_layout::particle_fields order (contacts is the int64 one).
+inline constexpr std::array<std::vector<double> ParticleState::*,
+                            store_layout::particle_fields.size()>
+    real_particle_fields = {&ParticleState::x, &ParticleState::y, &ParticleState::vx,
+                            &ParticleState::vy, &ParticleState::omega};
 
 ParticleState particle_state(const kernel::Simulation& simulation);
 

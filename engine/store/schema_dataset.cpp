@@ -9,12 +9,39 @@ namespace orowan::engine {
 
 using store_schema::Type;
 
+namespace {
+
+// A dataset of numbers of any rank, filled with `fill` (as hdf5::create_column and
+// create_matrix make ranks 1 and 2).
+template <class T>
+hdf5::Dataset create_numbers(const hdf5::Object& group, const std::string& name,
+                             const hdf5::Dimensions& dimensions, T fill) {
+  return hdf5::Dataset::create(group, name, hdf5::native_type<T>(), dimensions,
+                               hdf5::contiguous_dataset_creation(hdf5::native_type<T>(), &fill));
+}
+
+}  // namespace
+
 hdf5::Dataset create_schema_dataset(const hdf5::Object& group, const store_schema::Dataset& entry,
                                     const hdf5::Dimensions& dimensions) {
   const std::string name(entry.name);
   const hsize_t rows = dimensions.at(0);
   const bool matrix = dimensions.size() == 2;
   hdf5::Dataset dataset;
+  if (dimensions.size() > 2) {  // the snapshots' [run, snapshot, particle]
+    switch (entry.type) {
+      case Type::int64:
+        dataset = create_numbers(group, name, dimensions, static_cast<std::int64_t>(entry.fill));
+        break;
+      case Type::float64:
+        dataset = create_numbers(group, name, dimensions, entry.fill);
+        break;
+      default:
+        throw std::logic_error("only int64 and float64 datasets of rank 3 are part of the store");
+    }
+    write_schema_attributes(dataset, entry);
+    return dataset;
+  }
   switch (entry.type) {
     case Type::int8: {
       const auto fill = static_cast<std::int8_t>(entry.fill);

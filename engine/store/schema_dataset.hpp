@@ -13,8 +13,8 @@
 
 namespace orowan::engine {
 
-// `entry` as a column of `rows` (dimensions = {rows}) or a matrix (dimensions = {rows, columns})
-// in `group`.
+// `entry` as a column of `rows` (dimensions = {rows}), a matrix (dimensions = {rows, columns})
+// or, for numbers, a block of rank 3 (dimensions = {rows, columns, depth}) in `group`.
 hdf5::Dataset create_schema_dataset(const hdf5::Object& group, const store_schema::Dataset& entry,
                                     const hdf5::Dimensions& dimensions);
 

@@ -97,10 +97,16 @@ std::size_t record_count(const PlannedRun& run) {
   return static_cast<std::size_t>(run.steps / run.record_interval);
 }
 
+std::size_t snapshot_count(const PlannedRun& run) {
+  if (run.kind != RunKind::shear) return 0;
+  return planned_snapshot_count(run.snapshot_interval, run.steps);
+}
+
 StoreShape store_shape(const RunPlan& plan) {
   StoreShape shape{.relaxations = plan.relaxation_count, .shear_runs = plan.shear_count()};
   for (const PlannedRun& run : plan.runs) {
     shape.records = std::max(shape.records, record_count(run));
+    shape.snapshots = std::max(shape.snapshots, snapshot_count(run));
     shape.max_particles =
         std::max(shape.max_particles, particle_count(run.scene.shape, run.scene.material));
   }
@@ -146,12 +152,18 @@ Store Store::create(MPI_Comm communicator, const std::string& path, const Campai
       StateTable::create(file, layout::relaxed, shape.relaxations, shape.max_particles);
   store.final_ =
       StateTable::create(file, layout::final_state, shape.shear_runs, shape.max_particles);
+  // Created only when asked for, so that stores without snapshots keep their layout.
+  if (shape.snapshots > 0) {
+    store.snapshots_ =
+        SnapshotTable::create(file, shape.shear_runs, shape.snapshots, shape.max_particles);
+  }
   if (rank == 0) {
     yaml.write_string(campaign.source_text);
     store.runs_->write_parameters(plan);
     SeriesTable::write_scales(file, shape.relaxations);
     StateTable::write_scales(file, layout::relaxed, 0);
     StateTable::write_scales(file, layout::final_state, shape.relaxations);
+    if (store.snapshots_) SnapshotTable::write_scales(file, shape.relaxations);
   }
   store.flush();
   return store;
@@ -179,15 +191,18 @@ void Store::open_tables() {
   series_ = SeriesTable::open(file_);
   relaxed_ = StateTable::open(file_, layout::relaxed);
   final_ = StateTable::open(file_, layout::final_state);
+  if (SnapshotTable::exists(file_)) snapshots_ = SnapshotTable::open(file_);
   const hdf5::Dataset relaxed_x = hdf5::Dataset::open(file_, std::string(layout::relaxed) + "/x");
   const hdf5::Dataset strain = hdf5::Dataset::open(file_, std::string(layout::series) + "/strain");
   shape_ = StoreShape{.relaxations = static_cast<std::size_t>(relaxed_x.row_count()),
                       .shear_runs = static_cast<std::size_t>(strain.row_count()),
                       .records = series_->record_capacity(),
-                      .max_particles = relaxed_->particle_capacity()};
+                      .max_particles = relaxed_->particle_capacity(),
+                      .snapshots = snapshots_ ? snapshots_->snapshot_capacity() : 0};
 }
 
 Store::~Store() {
+  snapshots_.reset();
   final_.reset();
   relaxed_.reset();
   series_.reset();
@@ -195,6 +210,7 @@ Store::~Store() {
 }
 
 void Store::close() {
+  snapshots_.reset();
   final_.reset();
   relaxed_.reset();
   series_.reset();

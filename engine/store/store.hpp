@@ -18,10 +18,11 @@
 
 #include "engine/campaign/campaign.hpp"
 #include "engine/campaign/run_plan.hpp"
-#include "hdf5/file.hpp"
 #include "engine/store/run_table.hpp"
 #include "engine/store/series_table.hpp"
+#include "engine/store/snapshot_table.hpp"
 #include "engine/store/state_table.hpp"
+#include "hdf5/file.hpp"
 
 namespace orowan::engine {
 
@@ -36,12 +37,15 @@ struct StoreShape {
   std::size_t shear_runs = 0;
   std::size_t records = 0;        // recorded rows per shear run
   std::size_t max_particles = 0;  // particle_count of the largest run
+  std::size_t snapshots = 0;      // snapshots per shear run (0: the store keeps none)
   std::size_t runs() const { return relaxations + shear_runs; }
 };
 StoreShape store_shape(const RunPlan& plan);
 
 // Recorded rows of a shear run: its recording steps are the multiples of record_interval.
 std::size_t record_count(const PlannedRun& run);
+// Snapshots of a shear run that runs to its end (snapshot_series.hpp).
+std::size_t snapshot_count(const PlannedRun& run);
 
 class Store {
  public:
@@ -65,6 +69,9 @@ class Store {
   const SeriesTable& series() const { return *series_; }
   const StateTable& relaxed() const { return *relaxed_; }
   const StateTable& final_states() const { return *final_; }
+  // Only in stores of campaigns with protocol.snapshot_interval (shape().snapshots > 0).
+  bool has_snapshots() const { return snapshots_.has_value(); }
+  const SnapshotTable& snapshots() const { return snapshots_.value(); }
   const hdf5::File& file() const { return file_; }
 
   std::string campaign_name() const;
@@ -87,6 +94,7 @@ class Store {
   std::optional<SeriesTable> series_;
   std::optional<StateTable> relaxed_;
   std::optional<StateTable> final_;
+  std::optional<SnapshotTable> snapshots_;
 };
 
 }  // namespace orowan::engine

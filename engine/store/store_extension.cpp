@@ -34,6 +34,9 @@ std::size_t copy_runs(const Store& from, const Store& to, const RunPlan& to_plan
       const auto length = static_cast<std::size_t>(records[old_row].series_length);
       to.series().write(shear_row, from.series().read(old_shear_row, length));
       to.final_states().write(shear_row, from.final_states().read(old_shear_row, particles));
+      if (from.has_snapshots() && to.has_snapshots()) {
+        to.snapshots().write(shear_row, from.snapshots().read(old_shear_row, particles));
+      }
     }
   }
   return copied;

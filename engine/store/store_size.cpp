@@ -38,7 +38,10 @@ std::uint64_t expected_store_bytes(const StoreShape& shape) {
                                row_bytes(store_schema::series);
   const std::uint64_t states = static_cast<std::uint64_t>(shape.relaxations + shape.shear_runs) *
                                shape.max_particles * row_bytes(store_schema::particle_fields);
-  return run_tables + series + states;
+  const std::uint64_t snapshots = static_cast<std::uint64_t>(shape.shear_runs) * shape.snapshots *
+                                  (row_bytes(store_schema::snapshot_times) +
+                                   shape.max_particles * row_bytes(store_schema::particle_fields));
+  return run_tables + series + states + snapshots;
 }
 
 }  // namespace orowan::engine

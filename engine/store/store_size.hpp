@@ -1,8 +1,8 @@
 #pragma once
 // The size of a store on disk before it is created, from the schema table
 // (store/store_schema.hpp) and the shape of the plan: every dataset is allocated at creation
-// with its full extent (relaxed and final states at the largest run's particle count), so the
-// file is this large from the start and does not grow while the campaign runs (only
+// with its full extent (relaxed and final states and snapshots at the largest run's particle
+// count), so the file is this large from the start and does not grow while the campaign runs (only
 // /results/reduced is added later).
 
 #include <cstdint>

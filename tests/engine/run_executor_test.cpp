@@ -89,6 +89,69 @@ TEST_F(RunExecutorTest, InterruptedRunsResumeBitForBit) {
   expect_same_state(shear_straight.state, shear_resumed.state);
 }
 
+// Snapshots (engine/store/snapshot_series.hpp) every 150 of the 900 shear steps: 6 of them, at
+// steps 150, 300, ..., 900; the last is the final configuration bit for bit (same step), each
+// strain is the recorded series' strain at its step, and a run interrupted twice (before and
+// after a periodic checkpoint, the second time past three snapshots) ends with the same
+// snapshots as one that went straight through.
+TEST_F(RunExecutorTest, SnapshotsAreTakenAtTheirStepsAndSurviveResume) {
+  const Campaign campaign =
+      parse_campaign(testing::tiny_campaign_yaml("[1, 3]", ", snapshot_interval: 150"), "s.yaml");
+  const RunPlan plan = plan_runs(campaign);
+  std::size_t shear = plan.relaxation_count;
+  while (plan.runs[shear].shear.friction == 0.0) ++shear;  // history and spins
+  const PlannedRun& run = plan.runs[shear];
+  ASSERT_EQ(run.snapshot_interval, 150);
+  const std::string straight = directory("straight"), resumed = directory("resumed");
+  for (const std::string& checkpoints : {straight, resumed}) {
+    ASSERT_EQ(execute_run(plan, run.relaxation_index, checkpoints, {}).outcome,
+              RunOutcome::completed);
+  }
+
+  const ExecutedRun whole = execute_run(plan, shear, straight, {});
+  ASSERT_EQ(whole.outcome, RunOutcome::completed);
+  const SnapshotSeries& snapshots = whole.snapshots;
+  ASSERT_EQ(snapshots.size(), 900u / 150u);
+  ASSERT_EQ(snapshots.states.size(), snapshots.size());
+  for (std::size_t k = 0; k < snapshots.size(); ++k) {
+    const auto step = static_cast<std::int64_t>(150 * (k + 1));
+    EXPECT_EQ(snapshots.step[k], step);
+    // Record r is taken at step 50 (r + 1).
+    const std::size_t record = static_cast<std::size_t>(step / 50 - 1);
+    EXPECT_EQ(whole.series.columns[0].at(record), static_cast<double>(step));
+    EXPECT_EQ(snapshots.strain[k], whole.series.columns[1].at(record)) << k;
+    EXPECT_EQ(snapshots.time[k], static_cast<double>(step) * run.scene.time_step) << k;
+    EXPECT_EQ(snapshots.states[k].size(), whole.state.size());
+  }
+  expect_same_state(snapshots.states.back(), whole.state);
+  EXPECT_NE(snapshots.states.front().x, whole.state.x) << "the shear moved the particles";
+
+  ASSERT_EQ(execute_run(plan, shear, resumed, stop_after(77)).outcome, RunOutcome::interrupted);
+  const ExecutedRun second = execute_run(plan, shear, resumed, stop_after(400));
+  ASSERT_EQ(second.outcome, RunOutcome::interrupted);
+  EXPECT_EQ(second.snapshots.size(), 3u) << "steps 150, 300, 450 of the 477 done";
+  const ExecutedRun resumed_run = execute_run(plan, shear, resumed, {});
+  ASSERT_EQ(resumed_run.outcome, RunOutcome::completed);
+  EXPECT_EQ(resumed_run.restarts, 2);
+  ASSERT_EQ(resumed_run.snapshots.size(), snapshots.size());
+  EXPECT_EQ(resumed_run.snapshots.step, snapshots.step);
+  EXPECT_EQ(resumed_run.snapshots.strain, snapshots.strain);
+  EXPECT_EQ(resumed_run.snapshots.time, snapshots.time);
+  for (std::size_t k = 0; k < snapshots.size(); ++k) {
+    expect_same_state(resumed_run.snapshots.states[k], snapshots.states[k]);
+  }
+}
+
+// Without protocol.snapshot_interval a shear run keeps no snapshots.
+TEST_F(RunExecutorTest, NoSnapshotsWithoutAnInterval) {
+  const std::size_t shear = plan_.relaxation_count;
+  ASSERT_EQ(execute_run(plan_, plan_.runs[shear].relaxation_index, directory("c"), {}).outcome,
+            RunOutcome::completed);
+  const ExecutedRun executed = execute_run(plan_, shear, directory("c"), {});
+  ASSERT_EQ(executed.outcome, RunOutcome::completed);
+  EXPECT_EQ(executed.snapshots.size(), 0u);
+}
+
 TEST_F(RunExecutorTest, ShearRunStartsFromTheStoredRelaxedState) {
   // Reference: relaxation and shear in one Simulation, as `orowan simulate` runs them.
   const std::size_t shear = plan_.relaxation_count;

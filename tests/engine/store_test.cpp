@@ -1,6 +1,6 @@
 // The store (engine/store/): created from a plan with every dataset up front, parameters and
 // derived quantities in the run table, row writes that read back exactly, and the copy that
-// extends a store by run id.
+// extends a store by run id; snapshots only in stores of campaigns that ask for them.
 
 #include "engine/store/store.hpp"
 
@@ -131,6 +131,105 @@ TEST_F(StoreTest, EveryDatasetIsLabelledAndScaledFromTheSchema) {
   const auto particles = hdf5::read_vector<std::int64_t>(h5, "/results/final/particle");
   ASSERT_EQ(particles.size(), 51u);
   EXPECT_EQ(particles.back(), 50);
+  EXPECT_FALSE(hdf5::exists(h5, layout::snapshots)) << "a campaign without snapshots has none";
+  EXPECT_FALSE(store.has_snapshots());
+}
+
+const std::string snapshot_protocol = ", snapshot_interval: 150";
+
+// A store of a campaign with snapshots holds /results/snapshots: the schema's snapshot_times
+// [run, snapshot] and its particle_fields [run, snapshot, particle], scaled and labelled.
+TEST_F(StoreTest, SnapshotsAreLabelledAndScaledFromTheSchema) {
+  const Campaign campaign =
+      parse_campaign(testing::tiny_campaign_yaml("[1, 3]", snapshot_protocol), "tiny.yaml");
+  const RunPlan plan = plan_runs(campaign);
+  const std::string file = path("snapshot_schema.h5");
+  {
+    Store store = Store::create(MPI_COMM_WORLD, file, campaign, plan);
+    store.close();
+  }
+  const Store store = Store::open_serial(file);
+  const hdf5::File& h5 = store.file();
+  namespace layout = store_layout;
+  ASSERT_TRUE(store.has_snapshots());
+  EXPECT_EQ(store.shape().snapshots, 900u / 150u);
+  expect_schema_datasets(h5, layout::snapshots, store_schema::snapshot_times, 2);
+  expect_schema_datasets(h5, layout::snapshots, store_schema::particle_fields, 3);
+  EXPECT_EQ(hdf5::read_vector<std::int64_t>(h5, "/results/snapshots/run"),
+            (std::vector<std::int64_t>{2, 3, 4, 5, 6, 7, 8, 9}));
+  EXPECT_EQ(hdf5::read_vector<std::int64_t>(h5, "/results/snapshots/snapshot"),
+            (std::vector<std::int64_t>{0, 1, 2, 3, 4, 5}));
+  EXPECT_EQ(hdf5::read_vector<std::int64_t>(h5, "/results/snapshots/particle").size(), 51u);
+  EXPECT_EQ(hdf5::Dataset::open(h5, "/results/snapshots/x").dimensions(),
+            (hdf5::Dimensions{8, 6, 51}));
+  EXPECT_EQ(store.snapshots().count(0), 0u) << "no run has ended";
+  EXPECT_EQ(hdf5::read_integer_attribute(hdf5::Group::open(h5, layout::campaign),
+                                         layout::campaign_attribute::snapshot_interval),
+            150);
+}
+
+SnapshotSeries some_snapshots(std::size_t count, std::size_t particles) {
+  SnapshotSeries snapshots;
+  for (std::size_t k = 0; k < count; ++k) {
+    const auto step = static_cast<std::int64_t>(150 * (k + 1));
+    snapshots.append(step, 1e-3 * static_cast<double>(step), 8.9e-6 * static_cast<double>(step),
+                     some_state(particles, static_cast<double>(k)));
+  }
+  return snapshots;
+}
+
+// Snapshot rows read back exactly, unwritten slots stay at their fill values, and an extended
+// store (one more shear rate) holds the snapshots of the runs it copied.
+TEST_F(StoreTest, SnapshotsReadBackAndSurviveExtension) {
+  const Campaign campaign =
+      parse_campaign(testing::tiny_campaign_yaml("[1, 3]", snapshot_protocol), "tiny.yaml");
+  const RunPlan plan = plan_runs(campaign);
+  const std::string old_file = path("old_snapshots.h5");
+  const SnapshotSeries written = some_snapshots(4, 51);  // a run that stopped at step 600
+  {
+    Store store = Store::create(MPI_COMM_WORLD, old_file, campaign, plan);
+    store.runs().write_record(3, RunRecord{.status = RunStatus::done,
+                                           .steps_done = 600,
+                                           .stop_reason = "converged",
+                                           .series_length = 12});
+    store.snapshots().write(1, written);
+    store.close();
+  }
+  const auto expect_written = [&](const Store& store, std::size_t shear_row) {
+    EXPECT_EQ(store.snapshots().count(shear_row), 4u);
+    const SnapshotSeries read = store.snapshots().read(shear_row, 51);
+    ASSERT_EQ(read.size(), 4u);
+    EXPECT_EQ(read.step, written.step);
+    EXPECT_EQ(read.strain, written.strain);
+    EXPECT_EQ(read.time, written.time);
+    for (std::size_t k = 0; k < 4; ++k) {
+      EXPECT_EQ(read.states[k].x, written.states[k].x);
+      EXPECT_EQ(read.states[k].omega, written.states[k].omega);
+      EXPECT_EQ(read.states[k].contacts, written.states[k].contacts);
+    }
+  };
+  {
+    const Store store = Store::open_serial(old_file);
+    expect_written(store, 1);
+    const auto steps = hdf5::read_vector<std::int64_t>(store.file(), "/results/snapshots/step");
+    EXPECT_EQ(steps[6 + 4], -1) << "slot 4 of shear row 1 was never written";
+    EXPECT_EQ(store.snapshots().count(0), 0u);
+  }
+  const Campaign extended = parse_campaign(
+      testing::tiny_campaign_yaml("[1, 2, 3]", snapshot_protocol), "tiny_extended.yaml");
+  const RunPlan extended_plan = plan_runs(extended);
+  const std::string new_file = path("new_snapshots.h5");
+  {
+    Store fresh = Store::create(MPI_COMM_WORLD, new_file, extended, extended_plan);
+    const Store old = Store::open_serial(old_file);
+    copy_runs(old, fresh, extended_plan);
+    fresh.close();
+  }
+  const Store store = Store::open_serial(new_file);
+  const auto ids = store.runs().ids();
+  const auto row =
+      static_cast<std::size_t>(std::find(ids.begin(), ids.end(), plan.runs[3].id) - ids.begin());
+  expect_written(store, row - extended_plan.relaxation_count);
 }
 
 TEST_F(StoreTest, CreatesEveryDatasetWithParametersAndDerivedQuantities) {
@@ -266,6 +365,28 @@ TEST_F(StoreTest, FileIsAsLargeAsThePlanSays) {
   const Campaign campaign = parse_campaign(testing::tiny_campaign_yaml(), "tiny.yaml");
   const RunPlan plan = plan_runs(campaign);
   const std::string file = path("size.h5");
+  {
+    Store store = Store::create(MPI_COMM_WORLD, file, campaign, plan);
+    store.close();
+  }
+  const auto expected = static_cast<double>(expected_store_bytes(store_shape(plan)));
+  const auto actual = static_cast<double>(std::filesystem::file_size(file));
+  EXPECT_GE(actual, expected);
+  EXPECT_LE(actual, expected + 1e6) << "expected " << expected << " B";
+}
+
+// The same with snapshots, which are most of such a store: 8 shear runs x 6 snapshots x 51
+// particles x (5 float64 + 1 int64) = 117504 B of particle fields, + 8 x 6 x 24 B of step,
+// strain and time.
+TEST_F(StoreTest, FileWithSnapshotsIsAsLargeAsThePlanSays) {
+  const Campaign campaign =
+      parse_campaign(testing::tiny_campaign_yaml("[1, 3]", snapshot_protocol), "tiny.yaml");
+  const RunPlan plan = plan_runs(campaign);
+  const Campaign without = parse_campaign(testing::tiny_campaign_yaml(), "tiny.yaml");
+  EXPECT_EQ(expected_store_bytes(store_shape(plan)) -
+                expected_store_bytes(store_shape(plan_runs(without))),
+            117504u + 8u * 6u * 24u);
+  const std::string file = path("size_snapshots.h5");
   {
     Store store = Store::create(MPI_COMM_WORLD, file, campaign, plan);
     store.close();

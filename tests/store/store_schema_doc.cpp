@@ -58,8 +58,12 @@ std::string tables() {
   table(out, "`/results/series/` float64 [run, record], one row per shear run:", schema::series);
   table(out, "`/results/relaxed/` [run, particle] and `/results/final/` [run, particle]:",
         schema::particle_fields);
-  const schema::Dataset scales[] = {schema::run_scale, schema::record_scale,
-                                    schema::particle_scale};
+  table(out,
+        "`/results/snapshots/` [run, snapshot] (only with `protocol.snapshot_interval`), beside "
+        "the fields of `/results/final/` as [run, snapshot, particle]:",
+        schema::snapshot_times);
+  const schema::Dataset scales[] = {schema::run_scale, schema::record_scale, schema::particle_scale,
+                                    schema::snapshot_scale};
   table(out, "Dimension scales, int64 (in each group whose datasets have that dimension):", scales);
   out << "\n" << end_marker;
   return out.str();
