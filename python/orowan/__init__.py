@@ -6,8 +6,9 @@
     series = store.series(run_id)    # one shear run's records (series_length rows)
     units = series.attrs["units"]    # {"sigma_xy": "Pa", ...}, from the `units` attributes
     data = store.to_xarray()         # every series as an xarray Dataset, dims (run, record)
+    frames = store.snapshots(run_id) # a shear run's snapshots, dims (snapshot, particle)
 
-Needs h5py, numpy and pandas (Debian: python3-h5py python3-pandas); to_xarray needs xarray
+Needs h5py, numpy and pandas (Debian: python3-h5py python3-pandas); to_xarray and snapshots need xarray
 (python3-xarray).
 """
 from orowan.store import Store, open_store

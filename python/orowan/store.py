@@ -142,6 +142,50 @@ class Store:
         frame.attrs.update(labels_of(datasets))
         return frame
 
+    # ---- snapshots ------------------------------------------------------------------------
+
+    SNAPSHOT_TIMES = ("step", "strain", "time")  # /results/snapshots [run, snapshot]
+
+    @property
+    def has_snapshots(self):
+        """Whether the store holds snapshots (its campaign has protocol.snapshot_interval)."""
+        return "results/snapshots" in self.file
+
+    def snapshot_count(self, run):
+        """How many snapshots a shear run took (0 in a store without snapshots)."""
+        if not self.has_snapshots:
+            return 0
+        steps = self.file["results/snapshots/step"][self.shear_row(run), :]
+        return int(np.sum(steps >= 0))
+
+    def snapshots(self, run):
+        """The snapshots of a shear run as an xarray Dataset: the particle fields (x, y, vx, vy,
+        omega, contacts) of dims (snapshot, particle), particle_count particles each, with the
+        coordinates step, strain and time along snapshot; labels as each variable's attrs.
+        None if the store holds no snapshots."""
+        import xarray as xr
+
+        if not self.has_snapshots:
+            return None
+        group = self.file["results/snapshots"]
+        row = self.run_row(run)
+        shear_row = self.shear_row(row)
+        taken = self.snapshot_count(row)
+        count = int(self.runs()["particle_count"].iloc[row])
+
+        def attributes(data):
+            return {label: text(data.attrs[label]) for label in LABELS if label in data.attrs}
+
+        variables = {name: (("snapshot", "particle"), data[shear_row, :taken, :count],
+                            attributes(data))
+                     for name, data in group.items() if data.ndim == 3}
+        coordinates = {"snapshot": np.arange(taken), "particle": np.arange(count)}
+        for name in self.SNAPSHOT_TIMES:
+            data = group[name]
+            coordinates[name] = ("snapshot", data[shear_row, :taken], attributes(data))
+        return xr.Dataset(variables, coords=coordinates,
+                          attrs={"run": self.runs()["id"].iloc[row], "source": self.path})
+
     # ---- campaign -------------------------------------------------------------------------
 
     def _campaign_attributes(self):
