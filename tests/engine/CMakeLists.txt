@@ -20,6 +20,7 @@ set(OROWAN_CAMPAIGN_TESTS
   campaign_signal_resume  # SIGTERM/SIGINT/SIGUSR1: checkpoint, exit 3, resume: identical
   campaign_refusals       # unstable dt + blow-up, store in use, foreign store, extension
   campaign_adaptive_stop  # early stops recorded, kill/resume stops at the same step, reducer
+  campaign_snapshot_resume  # snapshots: SIGTERM, resume on 1 rank: identical /results
   campaign_time_step_verdict)  # validity verdict, stable dt per run, same strains, ranks, resume
 string(REPLACE ";" " " OROWAN_MPIEXEC_FLAG_TEXT "${OROWAN_MPIEXEC_FLAGS}")
 foreach(test ${OROWAN_CAMPAIGN_TESTS})
