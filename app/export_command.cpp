@@ -92,13 +92,17 @@ std::vector<ParticleFrame> read_snapshot_frames(const engine::Store& store, std:
   const auto particles =
       static_cast<std::size_t>(run_value<std::int64_t>(file, "particle_count", row));
   const engine::SnapshotSeries snapshots = store.snapshots().read(shear_row, particles);
+  // A run's snapshots are stored when it ends: one still pending or running has none yet.
+  if (snapshots.size() == 0)
+    throw std::invalid_argument(fmt::format(
+        "run {} has 0 snapshots (they are stored when the run ends; `orowan status {}` shows "
+        "its state)",
+        options.run_id, options.store_path));
   if (!options.all_snapshots && static_cast<std::size_t>(options.snapshot) >= snapshots.size())
     throw std::invalid_argument(
         fmt::format("run {} has {} snapshot{}: --snapshot {} is out of range (0 ... {})",
                     options.run_id, snapshots.size(), snapshots.size() == 1 ? "" : "s",
-                    options.snapshot, static_cast<long>(snapshots.size()) - 1));
-  if (options.all_snapshots && snapshots.size() == 0)
-    throw std::invalid_argument(fmt::format("run {} has no snapshots (yet)", options.run_id));
+                    options.snapshot, snapshots.size() - 1));
   const std::size_t first = options.all_snapshots ? 0 : static_cast<std::size_t>(options.snapshot);
   const std::size_t end = options.all_snapshots ? snapshots.size() : first + 1;
   std::vector<ParticleFrame> frames;

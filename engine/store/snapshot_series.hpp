@@ -6,7 +6,9 @@
 // record_interval, so every snapshot falls on a recorded step.
 //
 // Like the recorded series they stay in memory until the run ends, carried by its checkpoints,
-// and are written to the store once with its other results (snapshot_table.hpp).
+// and are written to the store once with its other results (snapshot_table.hpp), so the store
+// never holds part of a run's snapshots. The price: 48 bytes per particle and snapshot in
+// memory, and every checkpoint rewrites the snapshots taken so far.
 
 #include <cstdint>
 #include <vector>
