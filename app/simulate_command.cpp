@@ -42,6 +42,7 @@ struct SimulateOptions {
   long shear_steps = 100000;
   long record_interval = 100;
   long checkpoint_interval = 0;  // 0: a tenth of the longer run
+  long snapshot_interval = 0;    // 0: no snapshots
   double steady_fraction = 0.2;
   bool allow_unstable_time_step = false;
   bool energy_balance = false;
@@ -80,6 +81,7 @@ std::string campaign_text(const SimulateOptions& options) {
       "  shear_steps: {}\n"
       "  record_interval: {}\n"
       "  checkpoint_interval: {}\n"
+      "{}"
       "grid:\n"
       "  sizes: [[{}, {}]]\n"
       "  alpha: [{}]\n"
@@ -88,8 +90,12 @@ std::string campaign_text(const SimulateOptions& options) {
       "  restitution: [{}]\n",
       quoted(options.output), material.density, material.diameter, material.youngs_modulus,
       material.poisson_ratio, scene.time_step, options.relaxation_steps, options.shear_steps,
-      options.record_interval, checkpoint_interval, scene.shape.cells_x, scene.shape.rows,
-      scene.shape.alpha, options.shear.shear_rate, options.shear.friction, scene.restitution);
+      options.record_interval, checkpoint_interval,
+      options.snapshot_interval > 0
+          ? fmt::format("  snapshot_interval: {}\n", options.snapshot_interval)
+          : std::string(),
+      scene.shape.cells_x, scene.shape.rows, scene.shape.alpha, options.shear.shear_rate,
+      options.shear.friction, scene.restitution);
 }
 
 // The energy balance of the shear run, W_wall = dK + dU_n + dU_t + D_n + D_t + residual.
@@ -289,6 +295,9 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
   add_key(*command, "checkpoint_interval", options->checkpoint_interval,
           "protocol.checkpoint_interval: steps between checkpoints (and progress lines); 0: a "
           "tenth of the longer run");
+  add_key(*command, "snapshot_interval", options->snapshot_interval,
+          "protocol.snapshot_interval: steps between stored configurations of the shear run "
+          "(a multiple of record_interval; `orowan export --snapshot K`); 0: none");
   // What simulate adds to a campaign:
   command
       ->add_option("--steady_fraction,--steady-fraction", options->steady_fraction,

@@ -1,12 +1,20 @@
 #include "engine/farm/run_driver.hpp"
 
+#include "engine/store/snapshot_series.hpp"
+
 namespace orowan::engine {
 
 DriveResult drive_run(kernel::Simulation& simulation, const DriveSettings& settings,
                       RecordedSeries* series, const DriveHooks& hooks) {
-  const kernel::Simulation::Recorder recorder = [series](const kernel::Observables& observables) {
-    if (series) append(*series, observables);
+  // The time of the latest record: a snapshot step is a record step, so it is the snapshot's.
+  double record_time = 0.0;
+  const kernel::Simulation::Recorder recorder = [series,
+                                                 &record_time](const kernel::Observables& o) {
+    if (!series) return;
+    append(*series, o);
+    record_time = o.time;
   };
+  const long snapshot_interval = series ? settings.snapshot_interval : 0;
   const std::optional<AdaptiveStop> adaptive = series ? settings.adaptive_stop : std::nullopt;
   DriveResult result;
   while (simulation.step() < settings.steps) {
@@ -16,6 +24,8 @@ DriveResult drive_run(kernel::Simulation& simulation, const DriveSettings& setti
       return result;
     }
     const long step = simulation.step();
+    if (hooks.snapshot && is_snapshot_step(snapshot_interval, step))
+      hooks.snapshot(step, record_time);
     if (adaptive && is_check_step(*adaptive, step, settings.steps)) {
       const MuBEstimate estimate = estimate_mu_b(*series, adaptive->window_fraction);
       if (has_converged(*adaptive, estimate, series->strain().back())) {

@@ -6,6 +6,7 @@
 // drive the kernel through it, so the stepping, the record test and the stopping rule exist
 // once.
 //
+// The order after each step: snapshot, stopping check, checkpoint, stop request.
 // One step per call to the kernel: a stop request is honoured at the next step. The record
 // test uses the phase's step count, so this equals Simulation::advance(steps, record_interval)
 // bit for bit.
@@ -27,6 +28,9 @@ struct DriveSettings {
   // Shear runs: evaluated on the series right after each check step, before that step's
   // checkpoint, so a resumed run stops where an uninterrupted one does.
   std::optional<AdaptiveStop> adaptive_stop;
+  // Shear runs: steps between snapshots (snapshot_series.hpp), a multiple of record_interval;
+  // 0: none. Taken right after the step, before its stopping check and checkpoint.
+  long snapshot_interval = 0;
 };
 
 struct DriveHooks {
@@ -34,6 +38,8 @@ struct DriveHooks {
   // stop request between two periodic ones.
   std::function<void(long step, bool periodic)> checkpoint;
   std::function<bool()> stop_requested;  // asked after every step before the last
+  // Take the snapshot of shear step `step`, recorded at `time` [s] since the shear began.
+  std::function<void(long step, double time)> snapshot;
 };
 
 enum class DriveEnd { completed, converged, failed, interrupted };

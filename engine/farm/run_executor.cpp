@@ -43,6 +43,7 @@ ExecutedRun execute_run(const RunPlan& plan, std::size_t run,
   if (std::optional<RunCheckpoint> checkpoint = read_checkpoint_file(checkpoint_path, planned.id)) {
     simulation.restore(checkpoint->state);
     result.series = std::move(checkpoint->series);
+    result.snapshots = std::move(checkpoint->snapshots);
     wall_before = checkpoint->wall_seconds;
     result.restarts = checkpoint->restarts + 1;
     spdlog::debug("run {}: resumed from its checkpoint at step {}", planned.id, simulation.step());
@@ -64,6 +65,7 @@ ExecutedRun execute_run(const RunPlan& plan, std::size_t run,
     write_checkpoint_file(path, RunCheckpoint{.run_id = planned.id,
                                               .state = simulation.checkpoint(),
                                               .series = result.series,
+                                              .snapshots = result.snapshots,
                                               .wall_seconds = wall_seconds(),
                                               .restarts = result.restarts});
   };
@@ -71,19 +73,26 @@ ExecutedRun execute_run(const RunPlan& plan, std::size_t run,
     if (hooks.instruments.phase_timers) executed.phase_timers = simulation.phase_timers();
     if (energy_balance) executed.energy_balance = simulation.energy_balance();
   };
+  const long snapshot_interval = shear ? planned.snapshot_interval : 0;
 
   const long first_step = simulation.step();
   const DriveSettings settings{.steps = planned.steps,
                                .record_interval = planned.record_interval,
                                .checkpoint_interval = planned.checkpoint_interval,
-                               .adaptive_stop = shear ? planned.adaptive_stop : std::nullopt};
+                               .adaptive_stop = shear ? planned.adaptive_stop : std::nullopt,
+                               .snapshot_interval = snapshot_interval};
   const DriveHooks drive_hooks{.checkpoint =
                                    [&](long step, bool periodic) {
                                      write_checkpoint(checkpoint_path);
                                      if (periodic && hooks.checkpoint_written)
                                        hooks.checkpoint_written(step);
                                    },
-                               .stop_requested = hooks.stop_requested};
+                               .stop_requested = hooks.stop_requested,
+                               .snapshot =
+                                   [&](long step, double time) {
+                                     result.snapshots.append(step, result.series.strain().back(),
+                                                             time, particle_state(simulation));
+                                   }};
   const DriveResult driven =
       drive_run(simulation, settings, shear ? &result.series : nullptr, drive_hooks);
 

@@ -87,4 +87,18 @@ grep -q "protocol.relaxation_steps" zero.log || { cat zero.log; fail "zero relax
 # A repeated option is refused, not silently resolved.
 expect_exit 2 twice.log "$OROWAN" simulate --alpha 0.05 --alpha 0.06 -o t.h5
 grep -q "alpha" twice.log || { cat twice.log; fail "repeated option"; }
+# protocol.snapshot_interval is an option too: 12000 / 4000 = 3 snapshots, the last exported
+# as extended XYZ with every particle of the run; a bad interval is the campaign's error.
+expect_exit 0 snap.log "$OROWAN" simulate "${parameters[@]}" --snapshot_interval 4000 -o snap.h5
+shear_id=$("$PYTHON" -c 'import h5py,sys; f=h5py.File(sys.argv[1],"r"); print(f["results/runs/id"][1].decode())' snap.h5)
+expect_exit 0 export.log "$OROWAN" export snap.h5 --run "$shear_id" --snapshot 2 -o last.xyz
+"$PYTHON" - snap.h5 last.xyz <<'PY' || fail "snapshots of a simulate store"
+import sys, h5py
+with h5py.File(sys.argv[1], "r") as store:
+    assert list(store["results/snapshots/step"][0]) == [4000, 8000, 12000]
+    particles = int(store["results/runs/particle_count"][1])
+assert int(open(sys.argv[2]).readline()) == particles
+PY
+expect_exit 2 badsnap.log "$OROWAN" simulate --record_interval 200 --snapshot_interval 300 -o b.h5
+grep -q "protocol.snapshot_interval" badsnap.log || { cat badsnap.log; fail "snapshot interval"; }
 echo "PASS"
