@@ -93,7 +93,7 @@ ShearRun run_shear(const AccuracyPlan& plan, const Simulation& relaxed, const Ke
 
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = thread_cpu_seconds();
-  orowan::engine::drive_run(simulation, {.steps = steps, .record_interval = row.record_interval},
+  orowan::engine::drive_run(simulation, orowan::engine::recording_only(steps, row.record_interval),
                             &series);
   row.cpu_seconds = thread_cpu_seconds() - cpu_start;
   row.wall_seconds =

@@ -33,6 +33,14 @@ struct DriveSettings {
   long snapshot_interval = 0;
 };
 
+// A phase that steps and records only: no checkpoints, no stopping rule, no snapshots.
+inline DriveSettings recording_only(long steps, long record_interval) {
+  DriveSettings settings;
+  settings.steps = steps;
+  settings.record_interval = record_interval;
+  return settings;
+}
+
 struct DriveHooks {
   // Write a checkpoint of the run at `step`: a periodic one, or (periodic false) the one of a
   // stop request between two periodic ones.

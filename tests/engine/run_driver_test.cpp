@@ -33,7 +33,7 @@ TEST(RunDriver, EqualsTheKernelsOwnSteppingBitForBit) {
 
   kernel::Simulation driven = sheared_crystal();
   RecordedSeries series;
-  const DriveResult result = drive_run(driven, {.steps = 900, .record_interval = 50}, &series);
+  const DriveResult result = drive_run(driven, recording_only(900, 50), &series);
   EXPECT_EQ(result.end, DriveEnd::completed);
   EXPECT_EQ(driven.step(), 900);
   ASSERT_EQ(series.size(), 18u);  // records at 50, 100, ..., 900
@@ -48,11 +48,16 @@ TEST(RunDriver, CheckpointsOnMultiplesAndWhereAStopArrives) {
   long asked = 0;
   const DriveHooks hooks{
       .checkpoint = [&](long step, bool periodic) { checkpoints.emplace_back(step, periodic); },
-      .stop_requested = [&] { return ++asked == 520; }};  // after step 520
+      .stop_requested = [&] { return ++asked == 520; },  // after step 520
+      .snapshot = {}};
   RecordedSeries series;
-  const DriveResult result =
-      drive_run(simulation, {.steps = 900, .record_interval = 50, .checkpoint_interval = 200},
-                &series, hooks);
+  const DriveResult result = drive_run(simulation,
+                                       {.steps = 900,
+                                        .record_interval = 50,
+                                        .checkpoint_interval = 200,
+                                        .adaptive_stop = std::nullopt,
+                                        .snapshot_interval = 0},
+                                       &series, hooks);
   EXPECT_EQ(result.end, DriveEnd::interrupted);
   EXPECT_EQ(simulation.step(), 520);
   const std::vector<std::pair<long, bool>> expected = {{200, true}, {400, true}, {520, false}};
@@ -68,8 +73,13 @@ TEST(RunDriver, AdaptiveRunStopsAtACheckStepWithTheRulesEstimate) {
                               .check_interval = 2000,
                               .window_fraction = 0.5};
   RecordedSeries series;
-  const DriveResult result = drive_run(
-      simulation, {.steps = 100000, .record_interval = 20, .adaptive_stop = adaptive}, &series);
+  const DriveResult result = drive_run(simulation,
+                                       {.steps = 100000,
+                                        .record_interval = 20,
+                                        .checkpoint_interval = 0,
+                                        .adaptive_stop = adaptive,
+                                        .snapshot_interval = 0},
+                                       &series);
   ASSERT_EQ(result.end, DriveEnd::converged);
   EXPECT_EQ(simulation.step() % adaptive.check_interval, 0);
   EXPECT_LT(simulation.step(), 100000);

@@ -191,6 +191,8 @@ TEST_F(StoreTest, SnapshotsReadBackAndSurviveExtension) {
     Store store = Store::create(MPI_COMM_WORLD, old_file, campaign, plan);
     store.runs().write_record(3, RunRecord{.status = RunStatus::done,
                                            .steps_done = 600,
+                                           .failure_step = -1,
+                                           .failure_reason = "",
                                            .stop_reason = "converged",
                                            .series_length = 12});
     store.snapshots().write(1, written);

@@ -29,7 +29,7 @@ inline ShearedCrystal shear_crystal(const kernel::Scene& scene, kernel::ShearSet
   simulation.advance(relaxation_steps);
   simulation.start_shear(shear);
   ShearedCrystal result;
-  engine::drive_run(simulation, {.steps = shear_steps, .record_interval = record_interval},
+  engine::drive_run(simulation, engine::recording_only(shear_steps, record_interval),
                     &result.series);
   result.failed = simulation.failure().has_value();
   const kernel::BicrystalGeometry geometry =
