@@ -160,7 +160,7 @@ void print_json(const StatusView& view) {
   const StatusOptions& options = view.options;
   const StoreRuns& runs = view.runs;
   const bool running = view.running;
-  const char* running_key = running ? "running" : "interrupted";
+  const std::string running_key = state_name(RunState::running, running);
   fmt::print("{{\n  \"store\": {},\n  \"campaign\": {},\n  \"campaign_hash\": {},\n",
              json_string(options.store_path), json_string(view.store.campaign_name()),
              json_string(view.store.campaign_hash()));
@@ -380,7 +380,7 @@ void print_text(const StatusView& view) {
                                                   view.runs.size(), filter_text(view.filters));
   fmt::print("runs      {}: {} done, {} {}, {} pending, {} failed\n", selection,
              view.count(RunState::done) + view.count(RunState::converged),
-             view.count(RunState::running), view.running ? "running" : "interrupted",
+             view.count(RunState::running), state_name(RunState::running, view.running),
              view.count(RunState::pending), view.count(RunState::failed));
   fmt::print("progress  {} {:.1f}% of {:.3g} particle-steps\n", bar(view.progress()),
              100.0 * view.progress(), view.total.particle_steps);

@@ -60,7 +60,8 @@ struct DriveResult {
 };
 
 // Advances `simulation` to `settings.steps`, appending every record to `series` (nullptr: the
-// records are measured, for the health check, and dropped). After an interruption the last
+// records are measured, for the health check, and dropped; without a series there is no
+// stopping rule and no snapshot, as in a relaxation). After an interruption the last
 // checkpoint is at the step reached (written then if the periodic one was not).
 DriveResult drive_run(kernel::Simulation& simulation, const DriveSettings& settings,
                       RecordedSeries* series, const DriveHooks& hooks = {});

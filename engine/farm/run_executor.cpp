@@ -69,18 +69,14 @@ ExecutedRun execute_run(const RunPlan& plan, std::size_t run,
                                               .wall_seconds = wall_seconds(),
                                               .restarts = result.restarts});
   };
-  const auto record_instruments = [&](ExecutedRun& executed) {
-    if (hooks.instruments.phase_timers) executed.phase_timers = simulation.phase_timers();
-    if (energy_balance) executed.energy_balance = simulation.energy_balance();
-  };
-  const long snapshot_interval = shear ? planned.snapshot_interval : 0;
 
   const long first_step = simulation.step();
   const DriveSettings settings{.steps = planned.steps,
                                .record_interval = planned.record_interval,
                                .checkpoint_interval = planned.checkpoint_interval,
-                               .adaptive_stop = shear ? planned.adaptive_stop : std::nullopt,
-                               .snapshot_interval = snapshot_interval};
+                               // The driver applies both to shear runs only (they need a series).
+                               .adaptive_stop = planned.adaptive_stop,
+                               .snapshot_interval = planned.snapshot_interval};
   const DriveHooks drive_hooks{.checkpoint =
                                    [&](long step, bool periodic) {
                                      write_checkpoint(checkpoint_path);
@@ -99,7 +95,8 @@ ExecutedRun execute_run(const RunPlan& plan, std::size_t run,
   result.steps_done = simulation.step();
   result.steps_this_job = result.steps_done - first_step;
   result.wall_seconds = wall_seconds();
-  record_instruments(result);
+  if (hooks.instruments.phase_timers) result.phase_timers = simulation.phase_timers();
+  if (energy_balance) result.energy_balance = simulation.energy_balance();
   if (driven.end == DriveEnd::interrupted) {
     result.outcome = RunOutcome::interrupted;
     return result;
