@@ -1,15 +1,16 @@
 # The study's low-rate claims on its protocol (as campaigns/paper-slice.yaml: 1e6 relaxation
 # steps, 100 s of shear, a record every 10000 steps, final 20%, adaptive stopping at 5%):
-#   grid[0]  the plateau at (400,40): 0.01 /s (strain 1: the run takes its full 100 s); with
-#            campaigns/paper-sizes.yaml's (400,40) runs at 0.025 ... 0.25 /s;
+#   grid[0]  the plateau at (400,40): 0.01 /s (strain 1: the run takes its full 100 s) and
+#            0.025 /s (meets (100,40) at 0.1 /s in v_d/v_s; strain 1 after 40 s); with
+#            campaigns/paper-sizes.yaml's (400,40) runs at 0.075 ... 0.25 /s;
 #   grid[1]  the friction slope c at low rate: (100,40) at 0.01 /s, mu_p 1e-2 and 0.1 (mu_p 0
-#            is the slice's run: three points for the line);
-#   grid[2]  mu_p 1e-4 at 0.1 /s (the slice has mu_p 0 ... 0.3 there).
+#            is the slice's run: three points for the line).
 # Cut to fit the budget of the session that ran it (`orowan plan` prints the expected cost):
 # (400,40) at 0.003 /s (a 100 s run of 16821 particles, ~40 core-minutes: the plateau is read
 # from 0.01 and 0.025 /s), and mu_p 1e-4 and 1e-3 at 0.01 /s (full-length frictional runs of
 # ~25 core-minutes each; the slope's fit is carried by 1e-2 and 0.1, and the size of the 1e-4
-# effect is measured at 0.1 /s). scripts/reproduce sizes reruns it (resumable).
+# effect is measured at 0.1 /s, campaigns/paper-sizes.yaml). scripts/reproduce sizes reruns it
+# (resumable).
 
 name: paper-low-rate
 store: paper-low-rate.h5
@@ -36,16 +37,11 @@ protocol:
 grid:
   - sizes: [[400, 40]]
     alpha: [0.05]
-    shear_rate: [0.01]
+    shear_rate: [0.01, 0.025]
     friction: [0]
     restitution: [0.4]
   - sizes: [[100, 40]]
     alpha: [0.05]
     shear_rate: [0.01]
     friction: [1.0e-2, 0.1]
-    restitution: [0.4]
-  - sizes: [[100, 40]]
-    alpha: [0.05]
-    shear_rate: [0.1]
-    friction: [1.0e-4]
     restitution: [0.4]

@@ -6,11 +6,14 @@
 # v_d = L H shear_rate / b = N_x H shear_rate grows with the crystal at a fixed rate, while
 # I does not, so sizes at rates that meet the slice's (100,40) runs in v_d/v_s differ from
 # them in I by the size ratio, and sizes at the slice's rates meet them in I:
-#   (400,40) at 0.025, 0.075, 0.25 /s  meets (100,40) at 0.1, 0.3, 1 /s in v_d/v_s (x4 in I);
+#   (400,40) at 0.075, 0.25 /s         meets (100,40) at 0.3, 1 /s in v_d/v_s (x4 in I);
 #   (200,40) at 0.05, 0.15, 0.5 /s     meets them in v_d/v_s (x2 in I);
 #   (100,80) at 0.05, 0.15, 0.5 /s     meets them within 1.2% (H ratio 81/41);
 #   every size at 0.1 /s               meets (100,40) at 0.1 /s in I (v_d x2 to x4).
-# The low-rate end (the plateau at (400,40), friction at 0.01 /s) is campaigns/paper-low-rate.yaml.
+#   grid[0]  (400,40);  grid[1]  (200,40) and (100,80);  grid[2]  mu_p 1e-4 at 0.1 /s on (100,40)
+#   (the slice has mu_p 0 ... 0.3 there).
+# The low-rate end, whose runs take 40 s to 100 s of shear each ((400,40) at 0.01 and 0.025 /s,
+# friction at 0.01 /s), is campaigns/paper-low-rate.yaml.
 
 name: paper-sizes
 store: paper-sizes.h5
@@ -37,11 +40,16 @@ protocol:
 grid:
   - sizes: [[400, 40]]
     alpha: [0.05]
-    shear_rate: [0.025, 0.075, 0.1, 0.25]
+    shear_rate: [0.075, 0.1, 0.25]
     friction: [0]
     restitution: [0.4]
   - sizes: [[200, 40], [100, 80]]
     alpha: [0.05]
     shear_rate: [0.05, 0.1, 0.15, 0.5]
     friction: [0]
+    restitution: [0.4]
+  - sizes: [[100, 40]]
+    alpha: [0.05]
+    shear_rate: [0.1]
+    friction: [1.0e-4]
     restitution: [0.4]
