@@ -25,5 +25,6 @@ void add_run_command(CLI::App& app, int& exit_code);       // a campaign over MP
 void add_status_command(CLI::App& app, int& exit_code);    // progress of a store
 void add_reduce_command(CLI::App& app, int& exit_code);    // steady values, fits, figures
 void add_export_command(CLI::App& app, int& exit_code);    // a particle state for viewers
+void add_claims_command(CLI::App& app, int& exit_code);    // a study's claims on tables
 
 }  // namespace orowan::app

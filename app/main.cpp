@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   orowan::app::add_status_command(app, exit_code);
   orowan::app::add_reduce_command(app, exit_code);
   orowan::app::add_export_command(app, exit_code);
+  orowan::app::add_claims_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -243,7 +243,8 @@ inline void write_runs_csv(const std::string& path, const std::vector<AccuracyRo
            << int{s.coordination_deficit.reliable} << ','
            << csv_number(r.deviation_coordination_deficit) << ',';
     } else {
-      file << ",,,,,,,,,,,,,,";
+      constexpr int steady_fields = 15;  // window_strain ... coordination_deficit_deviation
+      file << std::string(steady_fields, ',');
     }
     file << int{r.is_reference} << ',' << csv_number(r.particle_steps_per_second) << ','
          << csv_number(r.core_seconds_per_strain) << ',' << csv_number(r.cpu_seconds) << ','

@@ -22,3 +22,4 @@ set(OROWAN_FIGURE_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/figures/orowan_figures.py)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/figure_script.cpp PROPERTIES
   COMPILE_DEFINITIONS "OROWAN_PYTHON=\"${OROWAN_PYTHON}\";OROWAN_FIGURE_SCRIPT_SOURCE=\"${OROWAN_FIGURE_SCRIPT}\"")
 install(PROGRAMS ${OROWAN_FIGURE_SCRIPT} DESTINATION share/orowan)
+add_subdirectory(claims)   # the claims tool (reduce/claims/), above the reducer

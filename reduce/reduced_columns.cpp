@@ -16,6 +16,8 @@ const std::vector<ReducedColumn>& reduced_columns() {
       {"N", "", "mobile particles", &R::mobile_count},
       {"records", "", "recorded values in the series", &R::records},
       {"window_records", "", "final values averaged", &R::window_records},
+      {"window_fraction", "", "the final fraction of the series averaged (reduce --window)",
+       &R::window_fraction},
       {"window_start_strain", "", "strain at the start of the averaging window",
        &R::window_start_strain},
       {"sigma_xx", "Pa", "steady sigma_xx (compressive positive)", &R::sigma_xx},

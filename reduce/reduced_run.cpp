@@ -28,6 +28,7 @@ ReducedRun reduce_run(const ShearRun& run, const RecordedSeries& series,
   const std::size_t begin = stats::steady_window_begin(length, fraction);
   reduced.records = static_cast<std::int64_t>(length);
   reduced.window_records = static_cast<std::int64_t>(length - begin);
+  reduced.window_fraction = fraction;
   reduced.window_start_strain = series.strain().at(begin);
 
   const stats::SteadyValue sigma_xx = stats::steady_value(series.sigma_xx(), fraction);

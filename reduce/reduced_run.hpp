@@ -36,6 +36,7 @@ struct ReducedRun {
 
   std::int64_t records = 0;         // recorded values in the series
   std::int64_t window_records = 0;  // of which averaged
+  double window_fraction = 0.0;     // the final fraction of the series averaged (--window)
   double window_start_strain = 0.0;
 
   double sigma_xx = 0.0, sigma_xx_error = 0.0;  // [Pa]

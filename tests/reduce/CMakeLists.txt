@@ -1,5 +1,6 @@
 # Reducer tests (label `reduce`):
 #  reduce_tests        the statistics, fits and collapse measure on constructed data (no MPI)
+#  reduce_claims_tests the claims tool on constructed tables
 #  reduce_store_tests  a synthetic store written through the engine's Store (MPI singleton):
 #                      steady values and errors of known AR(1) series, the table written back
 #  reduce_figures_*    `orowan reduce` with the figure script on a synthetic campaign store;
@@ -10,6 +11,11 @@ add_executable(reduce_tests
   reduced_run_test.cpp)
 target_link_libraries(reduce_tests PRIVATE orowan_reduce GTest::gtest_main)
 gtest_discover_tests(reduce_tests PROPERTIES LABELS reduce DISCOVERY_TIMEOUT 60)
+
+# The claims tool on constructed tables (closed-form answers) and its refusals.
+add_executable(reduce_claims_tests claims_test.cpp)
+target_link_libraries(reduce_claims_tests PRIVATE orowan_claims GTest::gtest_main)
+gtest_discover_tests(reduce_claims_tests PROPERTIES LABELS reduce DISCOVERY_TIMEOUT 60)
 
 # The verdict and the measured dislocation on short real shear runs of the kernel.
 add_executable(reduce_sheared_crystal_tests validity_test.cpp dislocation_glide_test.cpp)
@@ -44,6 +50,20 @@ set_tests_properties(reduce_figures_command PROPERTIES LABELS reduce
                      FIXTURES_REQUIRED reduce_figure_store FIXTURES_SETUP reduce_figure_files)
 set_tests_properties(reduce_figures_exist PROPERTIES LABELS reduce
                      FIXTURES_REQUIRED reduce_figure_files)
+
+# The claims tool reads a store's /results/reduced and its CSV into the same verdicts; and on
+# the committed slice table its fits and ranges equal numpy's and pandas'.
+add_test(NAME reduce_claims_store_and_csv
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/claims_store_and_csv_test.sh $<TARGET_FILE:orowan>
+                 ${PROJECT_SOURCE_DIR}/campaigns/paper.claims.yaml ${figure_store}
+                 ${CMAKE_CURRENT_BINARY_DIR}/synthetic_figures.csv)
+set_tests_properties(reduce_claims_store_and_csv PROPERTIES LABELS reduce
+                     FIXTURES_REQUIRED reduce_figure_files)
+add_test(NAME reduce_claims_reference
+         COMMAND ${OROWAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/claims_reference_test.py
+                 $<TARGET_FILE:orowan> ${PROJECT_SOURCE_DIR}/campaigns/paper.claims.yaml
+                 ${PROJECT_SOURCE_DIR}/bench/results/paper-slice/paper-slice.reduced.csv)
+set_tests_properties(reduce_claims_reference PROPERTIES LABELS reduce)
 
 # The same with every shear run failed: the table is empty, and every figure but the
 # configuration (drawn from a relaxed state) says "no data" in its panels instead of drawing
