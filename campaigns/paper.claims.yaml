@@ -29,23 +29,23 @@ claims:
     study: {range: [1.0e-6, 1.0e-3], tolerance: {relative: 0.5}, text: "~1e-6 ... 1e-3"}
 
   - id: plateau-level-400
-    statement: "At (400,40) the plateau is mu_b ~ 8.4e-4 (mu_0 of the plateau fit)"
-    select: {sizes: [[400, 40]], alpha: 0.05, friction: 0, restitution: 0.4, window: 0.2,
-             valid: true, regime: single, lowest_rates: 1}
+    statement: "At (400,40) the plateau is mu_b ~ 8.4e-4 (mu_0 of the plateau fit; at <= 0.01 /s)"
+    select: {sizes: [[400, 40]], alpha: 0.05, friction: 0, restitution: 0.4,
+             shear_rate: {max: 0.01}, window: 0.2, valid: true, regime: single, lowest_rates: 1}
     statistic: {kind: value, of: mu_b}
     study: {value: 8.4e-4, tolerance: {errors: 2, relative: 0.2}}
 
   - id: plateau-flat-400
-    statement: "At (400,40) mu_b is flat at the lowest rates"
-    select: {sizes: [[400, 40]], alpha: 0.05, friction: 0, restitution: 0.4, window: 0.2,
-             valid: true, regime: single, lowest_rates: 3}
+    statement: "At (400,40) mu_b is flat at the lowest rates (<= 0.03 /s)"
+    select: {sizes: [[400, 40]], alpha: 0.05, friction: 0, restitution: 0.4,
+             shear_rate: {max: 0.03}, window: 0.2, valid: true, regime: single, lowest_rates: 3}
     statistic: {kind: fit, model: power, x: shear_rate, y: mu_b, parameter: exponent}
     study: {range: [-0.25, 0.25], text: "flat: |exponent| < 0.25"}
 
   - id: plateau-flat-100
-    statement: "The same flatness at (100,40) (the slice's lowest rates)"
-    select: {sizes: [[100, 40]], alpha: 0.05, friction: 0, restitution: 0.4, window: 0.2,
-             valid: true, regime: single, lowest_rates: 3}
+    statement: "The same flatness at (100,40) (its lowest rates, <= 0.03 /s)"
+    select: {sizes: [[100, 40]], alpha: 0.05, friction: 0, restitution: 0.4,
+             shear_rate: {max: 0.03}, window: 0.2, valid: true, regime: single, lowest_rates: 3}
     statistic: {kind: fit, model: power, x: shear_rate, y: mu_b, parameter: exponent}
     study: {range: [-0.25, 0.25], text: "flat: |exponent| < 0.25"}
 

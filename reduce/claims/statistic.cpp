@@ -184,7 +184,7 @@ Measurement collapse(const StatisticSpec& spec, const Rows& rows) {
   std::vector<const RunRow*> used;
   for (const RunRow* row : rows) {
     bool usable = row->number("mu_b") > 0 && std::isfinite(row->number("mu_b"));
-    for (const Expression* x : {&spec.variable}) usable = usable && x->evaluate(*row) > 0;
+    usable = usable && spec.variable.evaluate(*row) > 0;
     for (const Expression& x : spec.baselines) usable = usable && x.evaluate(*row) > 0;
     if (usable) used.push_back(row);
   }
