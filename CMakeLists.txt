@@ -12,17 +12,30 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-# The kernel's pair loops are written to vectorise; AVX2+FMA (x86-64-v3) is what the
-# benchmarks are quoted for. Set OROWAN_ARCH=x86-64 for old machines (slower, same physics).
-set(OROWAN_ARCH "x86-64-v3" CACHE STRING "Target micro-architecture passed to -march")
+# The kernel's pair loops are written to vectorise; OROWAN_ARCH is the baseline every file is
+# compiled for (AVX2+FMA, x86-64-v3, by default; x86-64 for old machines: slower, same physics).
+# With OROWAN_AVX512_PATH the kernel's hot loops are compiled a second time for x86-64-v4
+# (AVX-512), and the path is chosen at start-up from what the CPU supports
+# (kernel/kernel_path.hpp; OROWAN_KERNEL_PATH=auto|v3|v4 forces one). A baseline that already
+# includes AVX-512 (x86-64-v4, native) has nothing to add: set OROWAN_AVX512_PATH=OFF.
+set(OROWAN_ARCH "x86-64-v3" CACHE STRING "Baseline micro-architecture passed to -march")
+if(OROWAN_ARCH MATCHES "v4|native|avx512" OR NOT CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set(OROWAN_AVX512_PATH_DEFAULT OFF)
+else()
+  set(OROWAN_AVX512_PATH_DEFAULT ON)
+endif()
+option(OROWAN_AVX512_PATH "Also compile the kernel's hot loops for x86-64-v4, chosen at run time"
+       ${OROWAN_AVX512_PATH_DEFAULT})
 option(OROWAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OROWAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OROWAN_BUILD_BENCH "Build the benchmarks in bench/" ON)
 
-add_library(orowan_options INTERFACE)
-target_compile_options(orowan_options INTERFACE
+# Everything but -march, shared by the baseline and the AVX-512 compilation of the hot loops (a
+# second -march after the baseline's would not be reliable: CMake puts a target's own options
+# before those of the libraries it links).
+add_library(orowan_common_options INTERFACE)
+target_compile_options(orowan_common_options INTERFACE
   -Wall -Wextra -Wpedantic
-  -march=${OROWAN_ARCH}
   # sqrt without errno so that it vectorises; no other fast-math licence is taken, so results
   # stay IEEE and bit-reproducible.
   -fno-math-errno
@@ -31,9 +44,12 @@ target_compile_options(orowan_options INTERFACE
   -ffp-contract=off
   -fopenmp-simd
   $<$<CONFIG:Release>:-O3>)
+add_library(orowan_options INTERFACE)
+target_link_libraries(orowan_options INTERFACE orowan_common_options)
+target_compile_options(orowan_options INTERFACE -march=${OROWAN_ARCH})
 if(OROWAN_SANITIZE)
-  target_compile_options(orowan_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
-  target_link_options(orowan_options INTERFACE -fsanitize=address,undefined)
+  target_compile_options(orowan_common_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(orowan_common_options INTERFACE -fsanitize=address,undefined)
 endif()
 
 # ---------------------------------------------------------------------------------------------

@@ -9,6 +9,7 @@
 
 #include "app/commands.hpp"
 #include "app/logging.hpp"
+#include "kernel/kernel_path.hpp"
 #include "support/build_info.hpp"
 
 int main(int argc, char** argv) {
@@ -19,8 +20,12 @@ int main(int argc, char** argv) {
       "A serial Hertz-Mindlin DEM kernel equivalent to LAMMPS pair_style granular, farmed\n"
       "over MPI into one parallel HDF5 store, and the reduction to the study's figures."};
   app.require_subcommand(1);
-  app.set_version_flag("--version",
-                       std::string(OROWAN_VERSION) + " (git " + OROWAN_GIT_COMMIT + ")");
+  // The kernel path is chosen when asked for, so that --version reports a bad
+  // OROWAN_KERNEL_PATH instead of failing on it.
+  app.set_version_flag("--version", [] {
+    return std::string(OROWAN_VERSION) + " (git " + OROWAN_GIT_COMMIT + ")\n" +
+           orowan::kernel::kernel_path_summary();
+  });
   std::string color = "auto";
   app.add_option("--color", color,
                  "colour the log on stderr: auto (only on a terminal, not under mpirun or "
@@ -30,8 +35,16 @@ int main(int argc, char** argv) {
   // Global options may follow the subcommand: `orowan run x.yaml --color never`.
   app.fallthrough();
   // Before any subcommand's callback, so that everything it logs is set up.
-  app.parse_complete_callback(
-      [&color] { orowan::app::set_up_logging(orowan::app::color_choice(color)); });
+  // Also chooses the kernel path (kernel/kernel_path.hpp) before any subcommand runs: a path
+  // that OROWAN_KERNEL_PATH asks for and this CPU or build cannot run is refused here.
+  app.parse_complete_callback([&color] {
+    orowan::app::set_up_logging(orowan::app::color_choice(color));
+    try {
+      orowan::kernel::active_kernel_path();
+    } catch (const orowan::kernel::KernelPathError& error) {
+      throw CLI::ValidationError(orowan::kernel::kernel_path_variable, error.what());
+    }
+  });
   int exit_code = orowan::app::done;
   orowan::app::add_simulate_command(app, exit_code);
   orowan::app::add_plan_command(app, exit_code);

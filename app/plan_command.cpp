@@ -21,8 +21,6 @@
 #include "app/duration_text.hpp"
 #include "app/logging.hpp"
 #include "app/output_location.hpp"
-#include "engine/campaign/spin_warning.hpp"
-#include "support/wrapped_text.hpp"
 #include "engine/campaign/campaign.hpp"
 #include "engine/campaign/cost_model.hpp"
 #include "engine/campaign/expected_cost.hpp"
@@ -31,7 +29,9 @@
 #include "engine/campaign/memory_estimate.hpp"
 #include "engine/campaign/run_plan.hpp"
 #include "engine/campaign/schedule_estimate.hpp"
+#include "engine/campaign/spin_warning.hpp"
 #include "engine/store/store_size.hpp"
+#include "support/wrapped_text.hpp"
 
 namespace orowan::app {
 namespace {
@@ -261,8 +261,8 @@ void print_plan(const PlanOptions& options, const engine::Campaign& campaign,
              duration(core_seconds), bound_note);
   fmt::print(
       "  (kernel speed per core: {:.3g} particle-steps/s frictionless, {:.3g} with "
-      "friction; engine/campaign/cost_model.hpp)\n",
-      speed.frictionless, speed.frictional);
+      "friction, kernel path {}; engine/campaign/cost_model.hpp)\n",
+      speed.frictionless, speed.frictional, kernel::kernel_path_name(kernel::active_kernel_path()));
   if (expected) print_expected_cost(*expected);
   print_by_size(plan, expected);
   print_time_steps(campaign, plan);
@@ -306,17 +306,22 @@ void print_plan(const PlanOptions& options, const engine::Campaign& campaign,
 }
 
 engine::KernelSpeed kernel_speed(const PlanOptions& options) {
-  engine::KernelSpeed speed = engine::calibrated_kernel_speed;
+  const engine::KernelSpeed calibrated = engine::calibrated_kernel_speed();
+  engine::KernelSpeed speed = calibrated;
   if (options.calibrate) {
-    spdlog::info("timing the kernel on the (100,40) crystal (about 10 s)");
+    const kernel::KernelPath path = kernel::active_kernel_path();
+    spdlog::info("timing the kernel on the (100,40) crystal (about 10 s), {}",
+                 kernel::kernel_path_summary());
     speed = engine::measure_kernel_speed();
     fmt::print(
-        "measured kernel speed on this machine (one core): {:.3g} particle-steps/s "
-        "frictionless, {:.3g} with friction\n"
+        "measured kernel speed on this machine (one core, kernel path {}): {:.3g} "
+        "particle-steps/s frictionless, {:.3g} with friction\n"
         "  cost_model.hpp holds {:.3g} and {:.3g}; to adopt the new values set\n"
-        "  calibrated_kernel_speed{{.frictionless = {:.2g}, .frictional = {:.2g}}}\n\n",
-        speed.frictionless, speed.frictional, engine::calibrated_kernel_speed.frictionless,
-        engine::calibrated_kernel_speed.frictional, speed.frictionless, speed.frictional);
+        "  {}_kernel_speed{{.frictionless = {:.2g}, .frictional = {:.2g}}}\n\n",
+        kernel::kernel_path_name(path), speed.frictionless, speed.frictional,
+        calibrated.frictionless, calibrated.frictional,
+        path == kernel::KernelPath::avx512 ? "avx512" : "baseline", speed.frictionless,
+        speed.frictional);
   }
   if (options.speed_frictionless) speed.frictionless = *options.speed_frictionless;
   if (options.speed_frictional) speed.frictional = *options.speed_frictional;

@@ -151,7 +151,7 @@ struct AccuracyBudget {
 // engine/campaign/cost_model.hpp.
 inline AccuracyBudget accuracy_budget(
     const AccuracyPlan& plan, const std::vector<ShearCase>& extra_runs = {},
-    const engine::KernelSpeed& speed = engine::calibrated_kernel_speed) {
+    const engine::KernelSpeed& speed = engine::calibrated_kernel_speed()) {
   const double particles =
       static_cast<double>(engine::particle_count(plan.scene.shape, plan.scene.material));
   AccuracyBudget budget;

@@ -101,8 +101,8 @@ inline void print_budget(const AccuracyPlan& plan, const AccuracyBudget& budget,
   fmt::print(
       "Budget (scale {}; {} particles; speeds {:.2g} / {:.2g} particle-steps/s per core "
       "without / with friction, engine/campaign/cost_model.hpp)\n",
-      scale, particles, engine::calibrated_kernel_speed.frictionless,
-      engine::calibrated_kernel_speed.frictional);
+      scale, particles, engine::calibrated_kernel_speed().frictionless,
+      engine::calibrated_kernel_speed().frictional);
   fmt::print("  relaxation: {} steps at dt = {:.3g} s ({:.3g} s, mu_p = 0), ~{:.0f} core-s\n",
              budget.relaxation_steps, plan.time_step(plan.reference_multiplier),
              plan.relaxation_time, budget.relaxation_core_seconds);

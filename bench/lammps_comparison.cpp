@@ -182,6 +182,8 @@ int main(int argc, char** argv) {
     }
     spdlog::info("relaxed in {:.1f} s", seconds_since(start));
 
+    // The orowan speeds are those of the path that runs (OROWAN_KERNEL_PATH chooses another).
+    fmt::print("orowan {}\n", orowan::kernel::kernel_path_summary());
     std::vector<CaseResult> results;
     for (const double friction : {0.0, 0.1})
       results.push_back(run_case(relaxed, friction, options));

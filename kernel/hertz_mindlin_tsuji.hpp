@@ -47,9 +47,11 @@
 #include <cstddef>
 
 #include "hertz_tsuji.hpp"
+#include "isa_namespace.hpp"
 #include "stage_columns.hpp"
 
 namespace orowan::kernel {
+OROWAN_KERNEL_ISA_BEGIN
 
 struct HertzMindlinTsuji {
   static constexpr bool needs_history = true;
@@ -197,4 +199,5 @@ struct HertzMindlinTsuji {
   }
 };
 
+OROWAN_KERNEL_ISA_END
 }  // namespace orowan::kernel

@@ -14,8 +14,10 @@
 
 #include "contact_constants.hpp"
 #include "contact_law.hpp"
+#include "isa_namespace.hpp"
 
 namespace orowan::kernel {
+OROWAN_KERNEL_ISA_BEGIN
 
 // Hertz elastic force k_n xi^{3/2} [N] (sqrt_overlap = sqrt(xi), which the caller has), and its
 // potential, the integral of the force over the overlap, U = (2/5) k_n xi^{5/2} [J]: the one
@@ -82,4 +84,5 @@ struct HertzTsuji {
   }
 };
 
+OROWAN_KERNEL_ISA_END
 }  // namespace orowan::kernel

@@ -28,7 +28,9 @@
 #include "contact_force_split.hpp"
 #include "contact_law.hpp"
 #include "hertz_tsuji.hpp"
+#include "isa_namespace.hpp"
 #include "neighbor_list.hpp"
+#include "pair_buffers.hpp"
 #include "particles.hpp"
 #include "stage_columns.hpp"
 #include "tangential_history.hpp"
@@ -36,27 +38,8 @@
 
 namespace orowan::kernel {
 
-// Sums over pairs made on recording steps (see observables.hpp for what they become).
-struct PairSums {
-  double virial_xx = 0.0, virial_yy = 0.0, virial_xy = 0.0, virial_yx = 0.0;  // sum w r_a F_b [J]
-  double mobile_contacts = 0.0;  // sum over touching pairs of their mobile members
-  double elastic_energy = 0.0;   // sum (2/5) k_n xi^{5/2} over touching pairs [J]
-  double max_overlap = 0.0;      // [m]
-};
-
-// Per-pair results of pass 1 (run order), reused from step to step.
-struct PairScratch {
-  std::vector<double> fx, fy, torque;
-  std::vector<double> dx, dy, overlap;  // recording steps only
-  std::vector<double> columns;          // staged laws: what a stage passes to the next
-  // Energy mode: the normal parts of the pair force [N] and the Hertz energy [J].
-  std::vector<double> elastic_x, elastic_y, damping_x, damping_y, elastic_energy;
-};
-
+OROWAN_KERNEL_ISA_BEGIN
 namespace pair_loop_detail {
-
-// Pairs per block of a staged law: its columns (9 x 256 doubles, 18 KiB) stay in L1.
-constexpr std::size_t stage_block = 256;
 
 // Element `offset` of `v`, or null for an array the caller does not use (left empty).
 template <class T>
@@ -288,7 +271,7 @@ void sum_contact_force_split(const ContactConstants& c, const NeighborList& list
                              const TangentialHistory& history, ContactForceSplit& split) {
   const std::size_t count = p.size();
   for (auto* part : {&split.hertz_x, &split.hertz_y, &split.damping_x, &split.damping_y}) {
-    part->assign(count, 0.0);
+    std::fill(part->begin(), part->end(), 0.0);
   }
   double normal_energy = 0.0, tangential_energy = 0.0;
   for (const NeighborList::Run& run : list.runs) {
@@ -333,15 +316,7 @@ void sum_contact_force_split(const ContactConstants& c, const NeighborList& list
   }
   split.normal_elastic_energy = normal_energy;
   split.tangential_elastic_energy = tangential_energy;
-  if constexpr (!Law::needs_history) {
-    split.tangential_x.clear();
-    split.tangential_y.clear();
-    split.tangential_torque.clear();
-    return;
-  }
-  split.tangential_x.resize(count);
-  split.tangential_y.resize(count);
-  split.tangential_torque.resize(count);
+  if constexpr (!Law::needs_history) return;  // no tangential part (empty arrays)
   for (std::size_t i = 0; i < count; ++i) {
     split.tangential_x[i] = p.fx[i] - split.hertz_x[i] - split.damping_x[i];
     split.tangential_y[i] = p.fy[i] - split.hertz_y[i] - split.damping_y[i];
@@ -349,32 +324,10 @@ void sum_contact_force_split(const ContactConstants& c, const NeighborList& list
   }
 }
 
-// Sizes the per-pair arrays the passes of one evaluation write.
-template <class Law, bool Record, bool Energy>
-void size_scratch(const NeighborList& list, PairScratch& scratch) {
-  const std::size_t pair_count = list.size();
-  scratch.fx.resize(pair_count);
-  scratch.fy.resize(pair_count);
-  if constexpr (Law::needs_rotation) scratch.torque.resize(pair_count);
-  if constexpr (Law::needs_history) scratch.columns.resize(Law::column_count * stage_block);
-  if constexpr (Record) {
-    scratch.dx.resize(pair_count);
-    scratch.dy.resize(pair_count);
-  }
-  if constexpr (Record || Energy) scratch.overlap.resize(pair_count);
-  if constexpr (Energy) {
-    for (auto* part : {&scratch.elastic_x, &scratch.elastic_y, &scratch.damping_x,
-                       &scratch.damping_y, &scratch.elastic_energy}) {
-      part->resize(pair_count);
-    }
-  }
-}
-
 template <class Law, bool Record, bool Energy>
 void compute_pair_forces(const Law& law, const NeighborList& list, Particles& particles,
                          TangentialHistory& history, bool update_history, PairScratch& scratch,
                          PairSums* sums, const HalfKick* kick, ContactForceSplit* split) {
-  size_scratch<Law, Record, Energy>(list, scratch);
   if (update_history || !Law::needs_history) {
     evaluate_pairs<Law, Record, true, Energy>(law, list, particles, history, scratch);
   } else {
@@ -388,14 +341,6 @@ void compute_pair_forces(const Law& law, const NeighborList& list, Particles& pa
 }
 
 }  // namespace pair_loop_detail
-
-// What an evaluation of the pair forces produces beyond the forces and torques on the particles.
-struct PairLoopOutputs {
-  PairSums* sums = nullptr;            // recording steps: the virial and contact sums
-  const HalfKick* kick = nullptr;      // applied to the mobile particles once their forces are
-                                       // summed (velocity Verlet's final half kick)
-  ContactForceSplit* split = nullptr;  // energy mode: the force split of the energy balance
-};
 
 // Forces (and torques) on all particles from the listed pairs, with the history in the list's
 // run order, and the outputs asked for. `update_history` is false only for the first evaluation
@@ -425,16 +370,17 @@ void compute_pair_forces(const Law& law, const NeighborList& list, Particles& pa
 // The force split of the energy balance for the forces the particles hold, for a balance
 // started between steps: `particles` has the positions and velocities the forces were evaluated
 // with, `history` (run order) what that evaluation left. Pass 1 re-evaluates the normal parts
-// (on a copy of the history: nothing given changes), pass 4 splits the forces held.
+// (on `updated`, a copy of the history the caller makes: nothing given changes), pass 4 splits
+// the forces held. Buffers sized by the caller, as above.
 template <class Law>
 void measure_contact_force_split(const Law& law, const NeighborList& list,
                                  const Particles& particles, const TangentialHistory& history,
-                                 PairScratch& scratch, ContactForceSplit& split) {
+                                 TangentialHistory& updated, PairScratch& scratch,
+                                 ContactForceSplit& split) {
   using namespace pair_loop_detail;
-  size_scratch<Law, false, true>(list, scratch);
-  TangentialHistory updated = history;
   evaluate_pairs<Law, false, false, true>(law, list, particles, updated, scratch);
   sum_contact_force_split<Law>(law.constants, list, scratch, particles, history, split);
 }
 
+OROWAN_KERNEL_ISA_END
 }  // namespace orowan::kernel

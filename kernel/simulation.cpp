@@ -116,7 +116,12 @@ void Simulation::step_once(bool record) {
 
 // Returns the largest squared displacement since the neighbour list was built [m^2].
 double Simulation::kick_and_drift(const HalfKick& kick) {
-  return half_kick_and_drift(particles_, kick, scene_.time_step, list_);
+  return loops_->half_kick_and_drift(particles_, kick, scene_.time_step, list_);
+}
+
+void Simulation::use_kernel_path(KernelPath path) {
+  loops_ = &kernel_loops(path);
+  kernel_path_ = path;
 }
 
 // Keeps `failure` (if any) as the run's failure; true if there is one.
@@ -234,13 +239,19 @@ ContactConstants Simulation::contact_constants() const {
   return constants;
 }
 
+void Simulation::size_pair_loop_buffers(bool record, bool energy) {
+  const PairLoopShape shape = frictional_ ? pair_loop_shape<HertzMindlinTsuji>(record, energy)
+                                          : pair_loop_shape<HertzTsuji>(record, energy);
+  size_pair_buffers(shape, list_, particles_.size(), scratch_, energy ? &energy_split_ : nullptr);
+}
+
 void Simulation::compute_forces(bool update_history, bool record, const HalfKick* kick) {
   const PairLoopOutputs outputs{.sums = record ? &sums_ : nullptr,
                                 .kick = kick,
                                 .split = energy_meter_ ? &energy_split_ : nullptr};
-  with_contact_law([&](const auto& law) {
-    compute_pair_forces(law, list_, particles_, run_history_, update_history, scratch_, outputs);
-  });
+  size_pair_loop_buffers(record, energy_meter_.has_value());
+  loops_->pair_forces(contact_constants(), frictional_, list_, particles_, run_history_,
+                      update_history, scratch_, outputs);
   if (frictional_) history_current_ = false;
   if (wall_.protocol == WallProtocol::relaxation) wall_mean_force_ = wall_.mean_force_x(particles_);
 }
@@ -261,9 +272,10 @@ void Simulation::start_energy_balance() {
   const double kinetic =
       mobile_kinetic_energy(particles_, 1.0 / inverse_mass_, 1.0 / inverse_inertia_);
   const auto measure = [&](const Particles& evaluated) {
-    with_contact_law([&](const auto& law) {
-      measure_contact_force_split(law, list_, evaluated, run_history_, scratch_, energy_split_);
-    });
+    size_pair_loop_buffers(/*record=*/false, /*energy=*/true);
+    split_history_ = run_history_;
+    loops_->contact_force_split(contact_constants(), frictional_, list_, evaluated, run_history_,
+                                split_history_, scratch_, energy_split_);
     energy_meter_->start(scene_.time_step, energy_split_, kinetic);
   };
   if (step_ == 0) {

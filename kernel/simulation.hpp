@@ -19,9 +19,10 @@
 #include "health_check.hpp"
 #include "hertz_mindlin_tsuji.hpp"
 #include "hertz_tsuji.hpp"
+#include "kernel_path.hpp"
 #include "neighbor_list.hpp"
 #include "observables.hpp"
-#include "pair_loop.hpp"
+#include "pair_buffers.hpp"
 #include "particles.hpp"
 #include "phase_timers.hpp"
 #include "scene.hpp"
@@ -59,6 +60,11 @@ class Simulation {
   // the times. Off, it costs nothing measurable.
   void enable_phase_timers(bool enabled) { timers_ = PhaseTimers{.enabled = enabled}; }
   const PhaseTimers& phase_timers() const { return timers_; }
+  // The compilation of the hot loops this simulation runs (kernel_path.hpp): the process's
+  // active path when it was constructed, or `path` from now on (throws KernelPathError if this
+  // build or CPU cannot run it). Both give the same physics, not the same bits.
+  KernelPath kernel_path() const { return kernel_path_; }
+  void use_kernel_path(KernelPath path);
 
   // Advances `steps` steps; every step whose phase step count is a multiple of
   // `record_interval` (> 0) is a recording step and is handed to `recorder`. Stops early if
@@ -106,16 +112,8 @@ class Simulation {
   void measure();
   void compute_forces(bool update_history, bool record, const HalfKick* kick = nullptr);
   ContactConstants contact_constants() const;
-  // Calls `action` with the contact law of the phase (frictional or frictionless).
-  template <class Action>
-  void with_contact_law(Action&& action) const {
-    const ContactConstants constants = contact_constants();
-    if (frictional_) {
-      action(HertzMindlinTsuji{constants});
-    } else {
-      action(HertzTsuji{constants});
-    }
-  }
+  // Sizes the pair loop's buffers for the law of the phase and the outputs asked for.
+  void size_pair_loop_buffers(bool record, bool energy);
   void start_energy_balance();
   void finish_observables();
   void sample_core();
@@ -129,7 +127,10 @@ class Simulation {
   TangentialHistory run_history_;  // the tangential history, in list_'s run order
   mutable TangentialHistory history_;    // the same in list_'s order, refreshed on demand
   mutable bool history_current_ = true;  // history_ matches run_history_
+  KernelPath kernel_path_ = active_kernel_path();
+  const KernelLoops* loops_ = &kernel_loops(kernel_path_);
   PairScratch scratch_;
+  TangentialHistory split_history_;  // what the measurement of the force split may change
   PairSums sums_;
   TopWall wall_;
   double inverse_mass_ = 0.0;

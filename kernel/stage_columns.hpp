@@ -6,7 +6,10 @@
 
 #include <cstddef>
 
+#include "isa_namespace.hpp"
+
 namespace orowan::kernel {
+OROWAN_KERNEL_ISA_BEGIN
 
 template <std::size_t Rows>
 struct StageColumns {
@@ -14,4 +17,5 @@ struct StageColumns {
   double& operator()(std::size_t field, std::size_t row) const { return data[field * Rows + row]; }
 };
 
+OROWAN_KERNEL_ISA_END
 }  // namespace orowan::kernel

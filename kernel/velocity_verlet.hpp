@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstddef>
 
+#include "isa_namespace.hpp"
 #include "neighbor_list.hpp"
 #include "particles.hpp"
 
@@ -22,6 +23,8 @@ struct HalfKick {
   double spin_factor = 0.0;      // dt / (2 I) [s/(kg m^2)]
   bool spins = false;            // also kick the spins (frictional law)
 };
+
+OROWAN_KERNEL_ISA_BEGIN
 
 inline HalfKick half_kick_of(const Particles& p, double time_step, double inverse_mass,
                              double inverse_inertia, bool spins) {
@@ -82,4 +85,5 @@ inline double half_kick_and_drift(Particles& p, const HalfKick& kick, double tim
                     : half_kick_and_drift<false>(p, kick, time_step, list);
 }
 
+OROWAN_KERNEL_ISA_END
 }  // namespace orowan::kernel

@@ -28,6 +28,9 @@ inline constexpr const char* provenance = "/provenance";
 inline constexpr const char* provenance_runs = "/provenance/runs";
 // Attribute of /provenance: the git commit of the build that created the store.
 inline constexpr const char* git_commit_attribute = "git_commit";
+// Attribute of /provenance: the kernel path every run of the store ran on (kernel/kernel_path.hpp,
+// "x86-64-v3" or "x86-64-v4"); absent in stores written before paths were recorded.
+inline constexpr const char* kernel_path_attribute = "kernel_path";
 
 // Attributes of /campaign: the validated material [SI units] and protocol, so that a reader
 // needs no YAML parser. Stores written before they existed hold only /campaign/yaml.

@@ -10,6 +10,10 @@ std::size_t particle_count(const kernel::BicrystalShape& shape, const kernel::Ma
   return geometry.mobile_count + geometry.bottom_wall_count + geometry.top_wall_count;
 }
 
+KernelSpeed calibrated_kernel_speed(kernel::KernelPath path) {
+  return path == kernel::KernelPath::avx512 ? avx512_kernel_speed : baseline_kernel_speed;
+}
+
 double core_seconds(double particles, double steps, bool frictional, const KernelSpeed& speed) {
   return particles * steps / (frictional ? speed.frictional : speed.frictionless);
 }

@@ -70,6 +70,6 @@ long expected_steps(const PlannedRun& run);
 
 // core-seconds of expected_steps(run) steps; never more than estimated_core_seconds(run).
 double expected_core_seconds(const PlannedRun& run,
-                             const KernelSpeed& speed = calibrated_kernel_speed);
+                             const KernelSpeed& speed = calibrated_kernel_speed());
 
 }  // namespace orowan::engine

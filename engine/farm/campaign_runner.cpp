@@ -19,6 +19,7 @@
 #include "engine/farm/stop_signals.hpp"
 #include "engine/mpi/communicator.hpp"
 #include "engine/store/build_provenance.hpp"
+#include "engine/store/kernel_path_provenance.hpp"
 #include "engine/store/lock_file.hpp"
 #include "engine/store/store.hpp"
 #include "engine/store/store_extension.hpp"
@@ -100,14 +101,16 @@ void check_build(const std::string& store_path, const std::string& store_commit,
 }
 
 // Create, resume or extend; `previous_commit` is set to the commit of the build that wrote an
-// existing store.
+// existing store, `kernel_path` to the kernel path it recorded (empty if none).
 StorePlan decide(const std::string& store_path, const Campaign& campaign,
-                 const CampaignRunOptions& options, std::string& previous_commit) {
+                 const CampaignRunOptions& options, std::string& previous_commit,
+                 std::string& kernel_path) {
   if (!std::filesystem::exists(store_path)) return StorePlan::create;
   const Store stored = Store::open_serial(store_path);
   const CampaignComparison comparison =
       compare_with_store(stored, campaign, options.allow_unstable_time_step);
   previous_commit = store_build_commit(stored.file());
+  kernel_path = store_kernel_path(stored.file());
   if (comparison.relation != CampaignRelation::foreign)
     check_build(store_path, previous_commit, options.allow_other_build);
   switch (comparison.relation) {
@@ -158,6 +161,33 @@ void build_store(const mpi::Communicator& communicator, const std::string& store
   communicator.barrier();
 }
 
+// Pins every rank to the campaign's kernel path `path` (the store's, or rank 0's for a new
+// store) by the rule of kernel_path_provenance.hpp. If any rank cannot run it, every rank
+// throws OtherBuildStore with the reason of the lowest such rank (before the store is touched).
+void run_on_campaign_kernel_path(const mpi::Communicator& communicator,
+                                 const std::string& store_path, const std::string& path) {
+  const KernelPathContinuation mine =
+      continue_on_kernel_path(store_path, path, kernel::kernel_path_request(), kernel::this_cpu());
+  int refusing = mine.refusal.empty() ? communicator.size() : communicator.rank();
+  MPI_Allreduce(MPI_IN_PLACE, &refusing, 1, MPI_INT, MPI_MIN, communicator.get());
+  if (refusing == communicator.size()) {
+    if (!mine.path) return;
+    if (communicator.is_root() && *mine.path != kernel::active_kernel_path())
+      spdlog::info("continuing {} on its recorded kernel path {}", store_path, path);
+    kernel::pin_kernel_path(*mine.path);
+    return;
+  }
+  std::string reason = mine.refusal;
+  int length = static_cast<int>(reason.size());
+  MPI_Bcast(&length, 1, MPI_INT, refusing, communicator.get());
+  reason.resize(static_cast<std::size_t>(length));
+  MPI_Bcast(reason.data(), length, MPI_CHAR, refusing, communicator.get());
+  if (refusing != 0) {
+    reason = fmt::format("rank {} ({}): {}", refusing, mpi::processor_name(), reason);
+  }
+  throw OtherBuildStore(reason);
+}
+
 }  // namespace
 
 CampaignRunResult run_campaign(const CampaignRunOptions& options, MPI_Comm world) {
@@ -194,10 +224,17 @@ CampaignRunResult run_campaign(const CampaignRunOptions& options, MPI_Comm world
 
   int how = 0;
   std::string previous_commit;  // of the build that wrote the store, if it exists
-  on_root(communicator,
-          [&] { how = static_cast<int>(decide(store_path, campaign, options, previous_commit)); });
+  std::string kernel_path;      // the campaign's: the store's, or rank 0's for a new store
+  on_root(communicator, [&] {
+    how = static_cast<int>(decide(store_path, campaign, options, previous_commit, kernel_path));
+    if (static_cast<StorePlan>(how) == StorePlan::create)
+      kernel_path = kernel::kernel_path_name(kernel::active_kernel_path());
+  });
   communicator.broadcast(how);
   communicator.broadcast(previous_commit);
+  communicator.broadcast(kernel_path);
+  run_on_campaign_kernel_path(communicator, store_path, kernel_path);
+  if (communicator.is_root()) spdlog::info("{}", kernel::kernel_path_summary());
   if (static_cast<StorePlan>(how) != StorePlan::resume) {
     build_store(communicator, store_path, campaign, plan, static_cast<StorePlan>(how));
   }

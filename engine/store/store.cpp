@@ -14,6 +14,7 @@
 #include "engine/store/schema_dataset.hpp"
 #include "engine/store/utc_time.hpp"
 #include "hdf5/error.hpp"
+#include "kernel/kernel_path.hpp"
 #include "store/store_identity.hpp"
 #include "support/build_info.hpp"
 
@@ -136,6 +137,9 @@ Store Store::create(MPI_Comm communicator, const std::string& path, const Campai
   hdf5::write_attribute(provenance, layout::git_commit_attribute, std::string(OROWAN_GIT_COMMIT));
   hdf5::write_attribute(provenance, "build_type", std::string(OROWAN_BUILD_TYPE));
   hdf5::write_attribute(provenance, "compiler", std::string(OROWAN_COMPILER));
+  // Every rank runs the campaign's path (kernel_path_provenance.hpp): the same value everywhere.
+  hdf5::write_attribute(provenance, layout::kernel_path_attribute,
+                        kernel::kernel_path_name(kernel::active_kernel_path()));
   hdf5::write_attribute(provenance, "hdf5_version", hdf5_version());
   write_shared_attribute(communicator, provenance, "mpi_library", mpi_library_version());
   write_shared_attribute(communicator, provenance, "mpi_io_layer", engine::mpi_io_layer());

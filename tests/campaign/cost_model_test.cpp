@@ -56,7 +56,21 @@ TEST(CostModel, FrictionTakesTheFrictionalSpeed) {
   relaxation.kind = RunKind::relaxation;  // relaxations run at mu_p = 0
   EXPECT_FALSE(is_frictional(relaxation));
   // The calibrated kernel is slower with friction (tangential history, torques, spins).
-  EXPECT_LT(calibrated_kernel_speed.frictional, calibrated_kernel_speed.frictionless);
+  for (const kernel::KernelPath path : {kernel::KernelPath::baseline, kernel::KernelPath::avx512})
+    EXPECT_LT(calibrated_kernel_speed(path).frictional, calibrated_kernel_speed(path).frictionless);
+}
+
+// The estimates use the speed of the kernel path that runs: the AVX-512 path's on a process
+// that runs it, which is faster than the baseline's with friction (as fast without).
+TEST(CostModel, EstimatesUseTheActivePathsSpeed) {
+  using kernel::KernelPath;
+  EXPECT_GE(calibrated_kernel_speed(KernelPath::avx512).frictionless,
+            calibrated_kernel_speed(KernelPath::baseline).frictionless);
+  EXPECT_GT(calibrated_kernel_speed(KernelPath::avx512).frictional,
+            calibrated_kernel_speed(KernelPath::baseline).frictional);
+  const KernelSpeed active = calibrated_kernel_speed(kernel::active_kernel_path());
+  const PlannedRun run = shear_run(100, 40, 1000, 0.1);
+  EXPECT_DOUBLE_EQ(estimated_core_seconds(run), 4221.0 * 1000.0 / active.frictional);
 }
 
 TEST(CostModel, PlanCarriesTheEstimates) {

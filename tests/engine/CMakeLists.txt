@@ -2,6 +2,7 @@
 # `engine`), and whole campaigns under mpirun with 1, 2 and 4 ranks (labels `engine;mpi`).
 add_executable(engine_tests
   hdf5_wrappers_test.cpp
+  kernel_path_provenance_test.cpp
   lock_file_test.cpp
   run_driver_test.cpp
   run_executor_test.cpp
@@ -22,7 +23,8 @@ set(OROWAN_CAMPAIGN_TESTS
   campaign_refusals       # unstable dt + blow-up, store in use, foreign store, extension
   campaign_adaptive_stop  # early stops recorded, kill/resume stops at the same step, reducer
   campaign_snapshot_resume  # snapshots: SIGTERM, resume on 1 rank: identical /results
-  campaign_time_step_verdict)  # validity verdict, stable dt per run, same strains, ranks, resume
+  campaign_time_step_verdict  # validity verdict, stable dt per run, same strains, ranks, resume
+  campaign_kernel_path)  # a store continues on its recorded kernel path only
 string(REPLACE ";" " " OROWAN_MPIEXEC_FLAG_TEXT "${OROWAN_MPIEXEC_FLAGS}")
 foreach(test ${OROWAN_CAMPAIGN_TESTS})
   add_test(NAME engine_${test}
@@ -31,3 +33,4 @@ foreach(test ${OROWAN_CAMPAIGN_TESTS})
   set_tests_properties(engine_${test} PROPERTIES LABELS "engine;mpi" TIMEOUT 600)
 endforeach()
 set_tests_properties(engine_campaign_refusals PROPERTIES LABELS "engine;mpi;hard")
+set_tests_properties(engine_campaign_kernel_path PROPERTIES SKIP_RETURN_CODE 77)
