@@ -12,6 +12,7 @@
 #include "engine/farm/stop_signals.hpp"
 #include "engine/mpi/environment.hpp"
 #include "engine/store/lock_file.hpp"
+#include "engine/store/storage_fault.hpp"
 #include "engine/store/store.hpp"
 
 namespace orowan::app {
@@ -56,6 +57,10 @@ int check_before_mpi(const engine::CampaignRunOptions& options, const JobInputNa
     if (speaks) log_campaign_error(error, options, names);
     return bad_input;
   }
+  if (const auto reason = read_only_store_reason(store_path)) {
+    if (speaks) spdlog::error("cannot write the store {}: {}", store_path, *reason);
+    return resource_fault;
+  }
   if (const auto reason = unwritable_store_reason(store_path)) {
     if (speaks) {
       if (options.store_path.empty()) {
@@ -92,8 +97,15 @@ int run_campaign_job(const engine::CampaignRunOptions& options, const JobInputNa
     if (rank == 0) spdlog::error("{}", error.what());
   };
   try {
-    const engine::CampaignRunResult result = engine::run_campaign(options, MPI_COMM_WORLD);
-    return result == engine::CampaignRunResult::complete ? done : interrupted;
+    switch (engine::run_campaign(options, MPI_COMM_WORLD)) {
+      case engine::CampaignRunResult::complete:
+        return done;
+      case engine::CampaignRunResult::resource_fault:
+        return resource_fault;
+      case engine::CampaignRunResult::interrupted:
+        break;
+    }
+    return interrupted;
   } catch (const engine::CampaignError& error) {
     if (rank == 0) log_campaign_error(error, options, names);
     return bad_input;
@@ -109,6 +121,9 @@ int run_campaign_job(const engine::CampaignRunOptions& options, const JobInputNa
   } catch (const engine::StoreBusy& error) {
     report(error);
     return store_busy;
+  } catch (const engine::StorageFault& error) {
+    report(error);
+    return resource_fault;
   } catch (const std::exception& error) {
     // Possibly on one rank only: the others may wait for it forever, so stop them all.
     spdlog::error("internal error: {}", error.what());

@@ -6,6 +6,11 @@
 //   2  bad input (the message names the file, key or line and what is expected)
 //   3  interrupted by SIGTERM/SIGINT/SIGUSR1 after checkpointing: run again to resume
 //   4  the store is in use by another `orowan run` (lock file held by a live process)
+//   5  resource fault: the storage refused a write (disk full, quota, read-only, I/O error) or
+//      memory ran out, or too little space to start; the message says what, how much was
+//      needed and free; every other run checkpointed where it could: make room, run again
+//   6  a worker stopped answering (SIGSTOP, hung, node lost) for --worker-timeout: the others
+//      checkpointed and the job was aborted; run again to resume
 
 #include <CLI/CLI.hpp>
 
@@ -16,7 +21,9 @@ enum ExitCode : int {
   internal_error = 1,
   bad_input = 2,
   interrupted = 3,
-  store_busy = 4
+  store_busy = 4,
+  resource_fault = 5,
+  worker_lost = 6
 };
 
 void add_simulate_command(CLI::App& app, int& exit_code);  // one run of the kernel

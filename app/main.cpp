@@ -9,9 +9,13 @@
 
 #include "app/commands.hpp"
 #include "app/logging.hpp"
+#include "hdf5/error.hpp"
 #include "support/build_info.hpp"
 
 int main(int argc, char** argv) {
+  // Every HDF5 failure becomes one line of an exception (hdf5/error.hpp), never the library's
+  // own stack dump on stderr; in every process, so every MPI rank too.
+  orowan::hdf5::disable_automatic_error_printing();
   orowan::app::set_up_logging(orowan::app::ColorChoice::automatic);
   spdlog::cfg::load_env_levels();  // SPDLOG_LEVEL=debug etc.
   CLI::App app{

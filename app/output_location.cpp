@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <filesystem>
 #include <system_error>
 
@@ -41,6 +42,19 @@ std::optional<std::string> unwritable_store_reason(const std::string& store_path
     return fmt::format("'{}', the place of its checkpoints, is not a directory", checkpoints);
   if (fs::is_directory(status) && access(checkpoints.c_str(), W_OK | X_OK) != 0)
     return fmt::format("its checkpoint directory '{}' is not writable", checkpoints);
+  return std::nullopt;
+}
+
+std::optional<std::string> read_only_store_reason(const std::string& store_path) {
+  const fs::path store(store_path);
+  const fs::path directory = store.has_parent_path() ? store.parent_path() : fs::path(".");
+  for (const fs::path& place :
+       {directory, store, fs::path(engine::checkpoint_directory(store_path))}) {
+    std::error_code error;
+    if (!fs::exists(place, error)) continue;
+    if (access(place.c_str(), W_OK) != 0 && errno == EROFS)
+      return fmt::format("'{}' is on a read-only file system", place.string());
+  }
   return std::nullopt;
 }
 

@@ -16,4 +16,9 @@ std::optional<std::string> unwritable_file_reason(const std::string& path);
 // `<store>.checkpoints/` beside it.
 std::optional<std::string> unwritable_store_reason(const std::string& store_path);
 
+// Whether the store, its directory or its checkpoint directory is on a read-only file system
+// (a resource fault, exit code 5, rather than bad input; root's access() reports it too),
+// e.g. "the directory 'd' is on a read-only file system", or nothing.
+std::optional<std::string> read_only_store_reason(const std::string& store_path);
+
 }  // namespace orowan::app

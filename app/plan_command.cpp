@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
@@ -21,8 +22,6 @@
 #include "app/duration_text.hpp"
 #include "app/logging.hpp"
 #include "app/output_location.hpp"
-#include "engine/campaign/spin_warning.hpp"
-#include "support/wrapped_text.hpp"
 #include "engine/campaign/campaign.hpp"
 #include "engine/campaign/cost_model.hpp"
 #include "engine/campaign/expected_cost.hpp"
@@ -31,7 +30,10 @@
 #include "engine/campaign/memory_estimate.hpp"
 #include "engine/campaign/run_plan.hpp"
 #include "engine/campaign/schedule_estimate.hpp"
+#include "engine/campaign/spin_warning.hpp"
+#include "engine/checkpoint/space_needed.hpp"
 #include "engine/store/store_size.hpp"
+#include "support/wrapped_text.hpp"
 
 namespace orowan::app {
 namespace {
@@ -338,6 +340,10 @@ int plan(const PlanOptions& options) {
 
   const engine::Campaign campaign = engine::load_campaign(options.campaign_path);
   // The campaign's `run` would refuse a store it cannot write, so the plan does too.
+  if (const auto reason = read_only_store_reason(campaign.store)) {
+    spdlog::error("cannot write the store {}: {}", campaign.store, *reason);
+    return resource_fault;
+  }
   if (const auto reason = unwritable_store_reason(campaign.store)) {
     log_input_error(campaign.source_path, fmt::format("store: {}: cannot write the store there: {}",
                                                       campaign.store, *reason));
@@ -349,6 +355,14 @@ int plan(const PlanOptions& options) {
   }
   if (options.list_runs) print_runs(plan);
   print_plan(options, campaign, plan, speed);
+  // As `orowan run` on as many workers would check it before it starts.
+  const engine::SpaceNeeded needed =
+      engine::space_needed(plan, campaign.store, !std::filesystem::exists(campaign.store),
+                           static_cast<std::size_t>(options.cores));
+  if (const auto shortfall = engine::space_shortfall(needed, campaign.store)) {
+    spdlog::error("{}", *shortfall);
+    return resource_fault;
+  }
   return done;
 }
 

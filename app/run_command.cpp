@@ -5,8 +5,11 @@
 //
 // Exit codes (commands.hpp): 0 complete (failed runs are marked failed in the store), 2 bad
 // campaign or a store of another campaign, 3 interrupted by SIGTERM/SIGINT/SIGUSR1 after every
-// running run was checkpointed (run the same command again to resume), 4 the store is in use.
+// running run was checkpointed (run the same command again to resume), 4 the store is in use,
+// 5 a resource fault (disk full, quota, read-only, I/O error) stopped it, 6 a worker stopped
+// answering and the job was aborted.
 
+#include <chrono>
 #include <memory>
 
 #include "app/campaign_job.hpp"
@@ -19,8 +22,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
   CLI::App* command = app.add_subcommand(
       "run",
       "Run a campaign into its HDF5 store (under mpirun: rank 0 schedules, the others compute; "
-      "-np C+1 keeps C cores busy). Running it again resumes; exit code 3 = interrupted, run "
-      "again to resume");
+      "-np C+1 keeps C cores busy). Running it again resumes. Exit codes: 0 complete, 1 internal "
+      "error, 2 bad input, 3 interrupted (run again to resume), 4 store in use, 5 resource fault "
+      "(disk full, quota, read-only: make room, run again), 6 a worker stopped answering (job "
+      "aborted, run again)");
   command->add_option("campaign", options->campaign_path, "campaign YAML file")
       ->required()
       ->check(CLI::ExistingFile);
@@ -37,7 +42,18 @@ void add_run_command(CLI::App& app, int& exit_code) {
                     "time the phases of the step (kick and drift, wall, neighbours, forces, "
                     "energy balance, measure) of every run; the seconds go into the store's "
                     "/provenance/runs/seconds_<phase> columns");
-  command->callback([options, &exit_code] { exit_code = run_campaign_job(*options); });
+  auto timeout_seconds = std::make_shared<double>(120.0);
+  command
+      ->add_option("--worker-timeout", *timeout_seconds,
+                   "seconds a worker computing a run may stay silent (it sends a heartbeat "
+                   "while it steps) before the job checkpoints the others and aborts with exit "
+                   "code 6; 0: wait for ever")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  command->callback([options, timeout_seconds, &exit_code] {
+    options->worker_timeout = std::chrono::milliseconds(static_cast<long>(*timeout_seconds * 1e3));
+    exit_code = run_campaign_job(*options);
+  });
 }
 
 }  // namespace orowan::app

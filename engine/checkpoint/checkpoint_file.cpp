@@ -8,7 +8,10 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string_view>
+#include <system_error>
 
+#include "engine/checkpoint/file_seal.hpp"
+#include "engine/store/storage_fault.hpp"
 #include "hdf5/dataset.hpp"
 #include "hdf5/error.hpp"
 #include "hdf5/file.hpp"
@@ -17,8 +20,10 @@ namespace orowan::engine {
 namespace {
 
 constexpr const char* format_name = "orowan-checkpoint";
-constexpr std::int64_t format_version = 3;
-// Checkpoints written before snapshots existed: read as holding none.
+constexpr std::int64_t format_version = 4;
+// Earlier versions, read without a seal to verify (file_seal.hpp): 3 (before seals) and 2
+// (before snapshots, read as holding none).
+constexpr std::int64_t format_version_without_seal = 3;
 constexpr std::int64_t format_version_without_snapshots = 2;
 constexpr const char* snapshots_group = "snapshots";
 
@@ -113,6 +118,34 @@ void write_contents(const std::string& path, const RunCheckpoint& checkpoint) {
   file.close();
 }
 
+// Bytes the file of `checkpoint` takes: its numbers and HDF5's metadata (under 1 kB per
+// dataset).
+std::uint64_t checkpoint_file_bytes(const RunCheckpoint& checkpoint) {
+  std::uint64_t numbers = 0, datasets = 0;
+  for (const auto& [name, values] : checkpoint.state.reals) numbers += values.size(), ++datasets;
+  for (const auto& [name, values] : checkpoint.state.integers) numbers += values.size(), ++datasets;
+  for (const auto& column : checkpoint.series.columns) numbers += column.size(), ++datasets;
+  for (const ParticleState& state : checkpoint.snapshots.states) numbers += 6 * state.x.size() + 3;
+  return 8 * numbers + 1024 * (datasets + 8) + 4096;
+}
+
+// The one line of a failed write: a StorageFault if the storage refused it, else the error.
+[[noreturn]] void throw_write_failure(const std::string& path, const RunCheckpoint& checkpoint,
+                                      const std::string& cause, int system_errno) {
+  const bool relaxed = std::filesystem::path(path).parent_path().filename() == "relaxed";
+  const std::string what = fmt::format(
+      "the {} '{}' of run {}", relaxed ? "relaxed state" : "checkpoint", path, checkpoint.run_id);
+  if (is_storage_errno(system_errno))
+    throw storage_fault(what, path, checkpoint_file_bytes(checkpoint), cause);
+  throw std::runtime_error(fmt::format("cannot write {}: {}", what, cause));
+}
+
+// Unique per process: two ranks may write the relaxed state of the same relaxation at once
+// (both recomputing a damaged one), and must not write into one temporary file.
+std::string temporary_path(const std::string& path) {
+  return fmt::format("{}.{}.tmp", path, ::getpid());
+}
+
 // Names of the datasets in group `group` of `file`.
 std::vector<std::string> member_names(const hdf5::File& file, const char* group) {
   std::vector<std::string> names;
@@ -126,6 +159,45 @@ std::vector<std::string> member_names(const hdf5::File& file, const char* group)
   hdf5::check_status(H5Literate(members.id(), H5_INDEX_NAME, H5_ITER_INC, nullptr, collect, &names),
                      fmt::format("list '{}' of '{}'", group, file.file_path()));
   return names;
+}
+
+void require(bool condition, const std::string& path, const std::string& what) {
+  if (!condition) throw DamagedCheckpoint(fmt::format("'{}': {}", path, what));
+}
+
+// `sealed`: the file's seal was found intact (checked before HDF5 parses anything).
+RunCheckpoint read_contents(const std::string& path, const std::string& expected_run_id,
+                            bool sealed) {
+  const hdf5::File file =
+      hdf5::File::open(path, hdf5::File::Mode::read_only, hdf5::serial_file_access(false));
+  const bool named = hdf5::has_attribute(file, "format") &&
+                     hdf5::read_string_attribute(file, "format") == format_name;
+  require(named, path, "not an orowan checkpoint (no format attribute)");
+  const std::int64_t version = hdf5::read_integer_attribute(file, "format_version");
+  require(version == format_version || version == format_version_without_seal ||
+              version == format_version_without_snapshots,
+          path, fmt::format("format_version {} is not one this build reads", version));
+  require(version < format_version || sealed, path,
+          "no seal at its end (cut short, or written by another program)");
+  RunCheckpoint checkpoint;
+  checkpoint.run_id = hdf5::read_string_attribute(file, "run_id");
+  require(
+      checkpoint.run_id == expected_run_id, path,
+      fmt::format("the checkpoint of run {}, not of run {}", checkpoint.run_id, expected_run_id));
+  checkpoint.wall_seconds = hdf5::read_real_attribute(file, "wall_seconds");
+  checkpoint.restarts = hdf5::read_integer_attribute(file, "restarts");
+  for (const std::string& name : member_names(file, "reals")) {
+    checkpoint.state.reals[name] = hdf5::read_vector<double>(file, "reals/" + name);
+  }
+  for (const std::string& name : member_names(file, "integers")) {
+    checkpoint.state.integers[name] = hdf5::read_vector<std::int64_t>(file, "integers/" + name);
+  }
+  for (std::size_t k = 0; k < observable_count; ++k) {
+    checkpoint.series.columns[k] =
+        hdf5::read_vector<double>(file, fmt::format("series/{}", store_layout::observables[k]));
+  }
+  checkpoint.snapshots = read_snapshots(file);
+  return checkpoint;
 }
 
 }  // namespace
@@ -144,44 +216,45 @@ std::string relaxed_state_path(const std::string& directory, const std::string& 
 
 void write_checkpoint_file(const std::string& path, const RunCheckpoint& checkpoint) {
   const std::filesystem::path target(path);
-  std::filesystem::create_directories(target.parent_path());
-  const std::string temporary = path + ".tmp";
-  write_contents(temporary, checkpoint);
-  sync_to_disk(temporary);
-  std::filesystem::rename(temporary, target);
-  sync_to_disk(target.parent_path().string());
+  const std::string temporary = temporary_path(path);
+  try {
+    std::filesystem::create_directories(target.parent_path());
+    write_contents(temporary, checkpoint);
+    seal_file(temporary);
+    sync_to_disk(temporary);
+    std::filesystem::rename(temporary, target);
+    sync_to_disk(target.parent_path().string());
+  } catch (const hdf5::Error& error) {
+    remove_checkpoint_file(temporary);  // its space is what the other runs need now
+    throw_write_failure(path, checkpoint, error.what(), error.system_errno);
+  } catch (const std::system_error& error) {  // std::filesystem::filesystem_error too
+    remove_checkpoint_file(temporary);
+    throw_write_failure(path, checkpoint, error.code().message(), error.code().value());
+  }
 }
 
 std::optional<RunCheckpoint> read_checkpoint_file(const std::string& path,
                                                   const std::string& expected_run_id) {
   if (!std::filesystem::exists(path)) return std::nullopt;
-  const hdf5::File file =
-      hdf5::File::open(path, hdf5::File::Mode::read_only, hdf5::serial_file_access(false));
-  const bool named = hdf5::has_attribute(file, "format") &&
-                     hdf5::read_string_attribute(file, "format") == format_name;
-  const std::int64_t version = named ? hdf5::read_integer_attribute(file, "format_version") : 0;
-  const bool tagged = version == format_version || version == format_version_without_snapshots;
-  if (!tagged) throw std::runtime_error(fmt::format("'{}' is not an orowan checkpoint", path));
-  RunCheckpoint checkpoint;
-  checkpoint.run_id = hdf5::read_string_attribute(file, "run_id");
-  if (checkpoint.run_id != expected_run_id) {
-    throw std::runtime_error(fmt::format("'{}' is the checkpoint of run {}, not of run {}", path,
-                                         checkpoint.run_id, expected_run_id));
+  try {
+    std::string detail;
+    const SealCheck seal = check_seal(path, detail);
+    require(seal != SealCheck::broken, path, detail);
+    return read_contents(path, expected_run_id, seal == SealCheck::intact);
+  } catch (const std::system_error& error) {
+    throw DamagedCheckpoint(fmt::format("'{}': {}", path, error.what()));
+  } catch (const hdf5::Error& error) {
+    throw DamagedCheckpoint(fmt::format("'{}': {}", path, error.what()));
   }
-  checkpoint.wall_seconds = hdf5::read_real_attribute(file, "wall_seconds");
-  checkpoint.restarts = hdf5::read_integer_attribute(file, "restarts");
-  for (const std::string& name : member_names(file, "reals")) {
-    checkpoint.state.reals[name] = hdf5::read_vector<double>(file, "reals/" + name);
-  }
-  for (const std::string& name : member_names(file, "integers")) {
-    checkpoint.state.integers[name] = hdf5::read_vector<std::int64_t>(file, "integers/" + name);
-  }
-  for (std::size_t k = 0; k < observable_count; ++k) {
-    checkpoint.series.columns[k] =
-        hdf5::read_vector<double>(file, fmt::format("series/{}", store_layout::observables[k]));
-  }
-  checkpoint.snapshots = read_snapshots(file);
-  return checkpoint;
+}
+
+std::string move_aside(const std::string& path) {
+  std::string aside = path + ".damaged";
+  for (int n = 2; std::filesystem::exists(aside); ++n)
+    aside = fmt::format("{}.damaged.{}", path, n);
+  std::error_code gone;  // another rank, recomputing the same relaxed state, moved it first
+  std::filesystem::rename(path, aside, gone);
+  return aside;
 }
 
 void remove_checkpoint_file(const std::string& path) {

@@ -7,6 +7,7 @@
 
 #include "engine/campaign/cost_model.hpp"
 #include "engine/checkpoint/checkpoint_file.hpp"
+#include "store/store_layout.hpp"
 
 namespace orowan::engine {
 namespace {
@@ -122,6 +123,30 @@ void Bookkeeper::finish(const RunReport& report) {
                  report.record.failure_reason);
   }
   for (const std::size_t orphan : scheduler_.finish(run, succeeded)) {
+    records_[orphan].status = RunStatus::failed;
+    records_[orphan].failure_reason = fmt::format("its relaxation {} failed", planned.id);
+    records_[orphan].stop_reason = "failed";
+    write(orphan);
+  }
+}
+
+void Bookkeeper::fault(const WorkerFault& fault) {
+  const std::size_t run = fault.run;
+  const PlannedRun& planned = plan_.runs.at(run);
+  if (fault.kind == FaultKind::resource) {
+    scheduler_.release(run);
+    records_[run].status = RunStatus::pending;  // steps_done: its last checkpoint
+    write(run);
+    spdlog::error("{}: {}", describe(planned), fault.cause);
+    if (!resource_fault_) resource_fault_ = fault.cause;  // it names the run
+    return;
+  }
+  records_[run].status = RunStatus::failed;
+  records_[run].failure_reason = fault.cause.substr(0, store_layout::failure_reason_width - 1);
+  records_[run].stop_reason = "failed";
+  write(run);
+  spdlog::warn("{}: FAILED: {}", describe(planned), fault.cause);
+  for (const std::size_t orphan : scheduler_.finish(run, false)) {
     records_[orphan].status = RunStatus::failed;
     records_[orphan].failure_reason = fmt::format("its relaxation {} failed", planned.id);
     records_[orphan].stop_reason = "failed";

@@ -11,6 +11,7 @@
 #include "engine/farm/progress.hpp"
 #include "engine/farm/run_report.hpp"
 #include "engine/farm/scheduler.hpp"
+#include "engine/farm/worker_fault.hpp"
 #include "engine/store/store.hpp"
 
 namespace orowan::engine {
@@ -26,8 +27,15 @@ class Bookkeeper {
   std::optional<std::size_t> start_next();
   void checkpointed(std::size_t run, long steps_done);
   void finish(const RunReport& report);
+  // A run that threw (worker_fault.hpp): a resource fault leaves it at its last checkpoint
+  // (pending, retried on resume) and is remembered as the campaign's reason to stop; a data
+  // fault marks it failed with the cause.
+  void fault(const WorkerFault& fault);
+  // The cause of the first resource fault of this job, if there was one.
+  const std::optional<std::string>& resource_fault() const { return resource_fault_; }
 
   bool complete() const { return scheduler_.complete(); }
+  const std::string& run_id(std::size_t run) const { return plan_.runs.at(run).id; }
   RunCounts counts() const { return scheduler_.counts(); }
   void log_progress_if_due();
   void log_summary();
@@ -43,6 +51,7 @@ class Bookkeeper {
   std::vector<RunRecord> records_;
   Scheduler scheduler_;
   Progress progress_;
+  std::optional<std::string> resource_fault_;
 };
 
 }  // namespace orowan::engine

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -14,19 +15,32 @@
 #include "engine/campaign/run_plan.hpp"
 #include "engine/campaign/spin_warning.hpp"
 #include "engine/checkpoint/checkpoint_file.hpp"
+#include "engine/checkpoint/space_needed.hpp"
 #include "engine/farm/bookkeeper.hpp"
 #include "engine/farm/farm.hpp"
 #include "engine/farm/stop_signals.hpp"
+#include "engine/farm/worker_fault.hpp"
 #include "engine/mpi/communicator.hpp"
+#include "engine/mpi/environment.hpp"
 #include "engine/store/build_provenance.hpp"
 #include "engine/store/lock_file.hpp"
+#include "engine/store/storage_fault.hpp"
 #include "engine/store/store.hpp"
 #include "engine/store/store_extension.hpp"
 
 namespace orowan::engine {
 namespace {
 
-enum class ErrorKind : int { none = 0, campaign, foreign, other_build, store, busy, other };
+enum class ErrorKind : int {
+  none = 0,
+  campaign,
+  foreign,
+  other_build,
+  store,
+  busy,
+  storage,
+  other
+};
 
 // Runs `action` on rank 0 only; an exception there is rethrown, as the same type with the
 // same message, on every rank.
@@ -47,6 +61,8 @@ void on_root(const mpi::Communicator& communicator, const std::function<void()>&
       kind = static_cast<int>(ErrorKind::store), message = error.what();
     } catch (const StoreBusy& error) {
       kind = static_cast<int>(ErrorKind::busy), message = error.what();
+    } catch (const StorageFault& error) {
+      kind = static_cast<int>(ErrorKind::storage), message = error.what();
     } catch (const std::exception& error) {
       kind = static_cast<int>(ErrorKind::other), message = error.what();
     }
@@ -66,6 +82,8 @@ void on_root(const mpi::Communicator& communicator, const std::function<void()>&
       throw StoreError(message);
     case ErrorKind::busy:
       throw StoreBusy(message);
+    case ErrorKind::storage:
+      throw StorageFault(message);
     default:
       throw std::runtime_error(message);
   }
@@ -198,6 +216,12 @@ CampaignRunResult run_campaign(const CampaignRunOptions& options, MPI_Comm world
           [&] { how = static_cast<int>(decide(store_path, campaign, options, previous_commit)); });
   communicator.broadcast(how);
   communicator.broadcast(previous_commit);
+  on_root(communicator, [&] {
+    const std::size_t workers = std::max(1, communicator.size() - 1);
+    const SpaceNeeded needed =
+        space_needed(plan, store_path, static_cast<StorePlan>(how) != StorePlan::resume, workers);
+    if (const auto shortfall = space_shortfall(needed, store_path)) throw StorageFault(*shortfall);
+  });
   if (static_cast<StorePlan>(how) != StorePlan::resume) {
     build_store(communicator, store_path, campaign, plan, static_cast<StorePlan>(how));
   }
@@ -206,25 +230,56 @@ CampaignRunResult run_campaign(const CampaignRunOptions& options, MPI_Comm world
   // A continuation by another build (forced) is on record in the store itself.
   if (static_cast<StorePlan>(how) != StorePlan::create && previous_commit != this_build_commit())
     record_continuation(communicator.get(), store.file(), previous_commit);
-  const FarmSettings settings{.checkpoint_directory = checkpoints,
-                              .poll_interval = options.poll_interval,
-                              .instruments = options.instruments,
-                              .run_ended = options.run_ended};
-  int interrupted = 0;
+  FarmSettings settings{.checkpoint_directory = checkpoints,
+                        .poll_interval = options.poll_interval,
+                        .worker_timeout = options.worker_timeout,
+                        .instruments = options.instruments,
+                        .run_ended = options.run_ended};
+  if (settings.worker_timeout.count() > 0)
+    settings.heartbeat_interval =
+        std::min(settings.heartbeat_interval, settings.worker_timeout / 4);
+  FarmOutcome outcome = FarmOutcome::complete;
+  std::string fault;  // rank 0: the resource fault that stopped the campaign
   if (communicator.is_root()) {
     spdlog::info("store {} (MPI-IO layer: {})", store_path, store.mpi_io_layer());
-    Bookkeeper bookkeeper(store, plan, checkpoints);
-    const FarmOutcome outcome = communicator.size() == 1
-                                    ? run_serially(store, plan, bookkeeper, *lock, settings)
-                                    : run_master(communicator.get(), bookkeeper, *lock, settings);
-    interrupted = outcome == FarmOutcome::interrupted ? 1 : 0;
+    try {
+      Bookkeeper bookkeeper(store, plan, checkpoints);
+      outcome = communicator.size() == 1
+                    ? run_serially(store, plan, bookkeeper, *lock, settings)
+                    : run_master(communicator.get(), bookkeeper, *lock, settings);
+      fault = bookkeeper.resource_fault().value_or("");
+    } catch (...) {
+      if (communicator.size() == 1) throw;
+      // The workers wait for the master's messages and then for the store's collective close:
+      // only an abort ends the job now. The store is as after a kill -9: resumable.
+      const WorkerFault error = current_fault(0);
+      spdlog::error("master: {}; aborting the job (run it again to resume)", error.cause);
+      mpi::Environment::abort(error.kind == FaultKind::resource ? 5 : 1);
+    }
+    if (outcome == FarmOutcome::worker_lost) {
+      // The silent worker can join no collective call: end the job, keeping what is stored.
+      lock->release();
+      spdlog::error(
+          "campaign '{}' aborted: a worker stopped answering; every other running run is "
+          "checkpointed in {}/; run the same command again to resume",
+          campaign.name, checkpoints);
+      mpi::Environment::abort(6);
+    }
   } else {
     run_worker(communicator.get(), store, plan, settings);
   }
   store.close();
-  communicator.broadcast(interrupted);
+  int outcome_code = static_cast<int>(outcome);
+  communicator.broadcast(outcome_code);
+  outcome = static_cast<FarmOutcome>(outcome_code);
   if (communicator.is_root()) {
-    if (interrupted) {
+    if (outcome == FarmOutcome::resource_fault) {
+      spdlog::error(
+          "campaign '{}' stopped by a resource fault: {}. Every other running run is "
+          "checkpointed in {}/ where the storage took it; make room and run the same command "
+          "again to resume",
+          campaign.name, fault, checkpoints);
+    } else if (outcome == FarmOutcome::interrupted) {
       spdlog::warn(
           "campaign '{}' interrupted: every running run is checkpointed in {}/; run "
           "the same command again to resume",
@@ -234,7 +289,14 @@ CampaignRunResult run_campaign(const CampaignRunOptions& options, MPI_Comm world
     }
     lock->release();
   }
-  return interrupted ? CampaignRunResult::interrupted : CampaignRunResult::complete;
+  switch (outcome) {
+    case FarmOutcome::complete:
+      return CampaignRunResult::complete;
+    case FarmOutcome::resource_fault:
+      return CampaignRunResult::resource_fault;
+    default:
+      return CampaignRunResult::interrupted;
+  }
 }
 
 }  // namespace orowan::engine

@@ -8,7 +8,8 @@
 //      create it; the same campaign -> resume; new grid values -> extend (store_extension.hpp);
 //      anything else -> refuse; a store written by another build is refused unless
 //      allow_other_build (build_provenance.hpp);
-//   4. farm the runs that are not done (farm.hpp) and close the store.
+//   4. check that the store's file system holds what the campaign will write (space_needed.hpp);
+//   5. farm the runs that are not done (farm.hpp) and close the store.
 // A new store is created under `<store>.new` and renamed into place only once it has been
 // flushed and closed, so the store path never holds a file that cannot be opened.
 
@@ -42,15 +43,19 @@ struct CampaignRunOptions {
   bool allow_unstable_time_step = false;
   bool allow_other_build = false;  // resume or extend a store written by another build
   std::chrono::milliseconds poll_interval{20};
-  RunInstruments instruments;                       // what every run measures besides its results
-  std::function<void(const RunReport&)> run_ended;  // rank 0: each run that ended
+  std::chrono::milliseconds worker_timeout{120000};  // farm.hpp; 0: never give up on a worker
+  RunInstruments instruments;                        // what every run measures besides its results
+  std::function<void(const RunReport&)> run_ended;   // rank 0: each run that ended
 };
 
-enum class CampaignRunResult { complete, interrupted };
+// resource_fault: a write the storage refused (or memory) stopped the campaign, every other
+// run checkpointed where it could; rank 0 has logged the cause. A worker that stops answering
+// ends the job in MPI_Abort with exit code 6 (farm.hpp), after the others have checkpointed.
+enum class CampaignRunResult { complete, interrupted, resource_fault };
 
 // Collective over `world`. Throws the same exception on every rank: CampaignError (bad
 // campaign), ForeignStore, OtherBuildStore, StoreError (unusable store), StoreBusy (lock held by a
-// live run).
+// live run), StorageFault (too little free space to start, storage_fault.hpp).
 CampaignRunResult run_campaign(const CampaignRunOptions& options, MPI_Comm world);
 
 }  // namespace orowan::engine

@@ -22,17 +22,25 @@ struct FarmSettings {
   // How long an idle rank sleeps between two MPI_Iprobe polls: short against a run, long
   // enough that an idle rank uses well under 1% of a core.
   std::chrono::milliseconds poll_interval{20};
+  // A busy worker sends a heartbeat this often while its run steps; the master gives up on a
+  // worker silent for worker_timeout (0: never), e.g. one stopped by SIGSTOP or hung in a
+  // system call, which can neither finish its run nor join the store's collective close.
+  std::chrono::milliseconds heartbeat_interval{5000};
+  std::chrono::milliseconds worker_timeout{120000};
   RunInstruments instruments;  // what every run measures besides its results
   // Called on rank 0 with the report of every run that ended (done or failed), after the store
   // has recorded it.
   std::function<void(const RunReport&)> run_ended;
 };
 
-enum class FarmOutcome { complete, interrupted };
+// interrupted: a stop signal; resource_fault: a worker's run hit one (Bookkeeper::resource_fault
+// says which), the others were stopped; worker_lost: a worker fell silent (worker_timeout), the
+// others were stopped, and only an abort of the job ends the silent one.
+enum class FarmOutcome { complete, interrupted, resource_fault, worker_lost };
 
 // Rank 0 of a job with workers: hands out runs, records their state, logs progress. Returns
-// once every run is done or failed, or, after a stop request, once every worker has
-// checkpointed and reported.
+// once every run is done or failed, or, after a stop request or a fault, once every worker
+// still answering has checkpointed and reported.
 FarmOutcome run_master(MPI_Comm communicator, Bookkeeper& bookkeeper, LockFile& lock,
                        const FarmSettings& settings);
 

@@ -35,6 +35,13 @@ struct WireReport {
   char finished_utc[store_layout::utc_width] = {};
 };
 
+// WorkerFault as plain bytes; the cause is cut at the buffer's size.
+struct WireFault {
+  std::int64_t run = 0;
+  std::int64_t kind = 0;
+  char cause[1024] = {};
+};
+
 template <std::size_t N>
 void copy_text(char (&destination)[N], const std::string& text) {
   const std::size_t length = std::min(N - 1, text.size());
@@ -142,6 +149,32 @@ RunReport receive_report(MPI_Comm communicator, int worker) {
   std::copy(std::begin(wire.phase_seconds), std::end(wire.phase_seconds),
             report.provenance.phase_seconds.begin());
   return report;
+}
+
+void send_fault(MPI_Comm communicator, const WorkerFault& fault) {
+  WireFault wire;
+  wire.run = static_cast<std::int64_t>(fault.run);
+  wire.kind = static_cast<std::int64_t>(fault.kind);
+  copy_text(wire.cause, fault.cause);
+  MPI_Send(&wire, sizeof wire, MPI_BYTE, master, Tag::fault, communicator);
+}
+
+WorkerFault receive_fault(MPI_Comm communicator, int worker) {
+  WireFault wire;
+  MPI_Recv(&wire, sizeof wire, MPI_BYTE, worker, Tag::fault, communicator, MPI_STATUS_IGNORE);
+  return WorkerFault{.run = static_cast<std::size_t>(wire.run),
+                     .kind = static_cast<FaultKind>(wire.kind),
+                     .cause = text_of(wire.cause)};
+}
+
+void send_alive(MPI_Comm communicator, std::size_t run) {
+  const std::int64_t value = static_cast<std::int64_t>(run);
+  MPI_Send(&value, 1, MPI_INT64_T, master, alive, communicator);
+}
+
+void receive_alive(MPI_Comm communicator, int worker) {
+  std::int64_t value = 0;
+  MPI_Recv(&value, 1, MPI_INT64_T, worker, alive, communicator, MPI_STATUS_IGNORE);
 }
 
 }  // namespace orowan::engine::messages

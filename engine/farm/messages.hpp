@@ -6,6 +6,10 @@
 //                      quit                      no more work: leave the loop
 //   worker -> master   checkpointed (run, step)  a periodic checkpoint was written
 //                      report (WireReport)       the run ended, failed or was interrupted
+//                      fault (run, kind, cause)  the run threw (worker_fault.hpp): the worker
+//                                                is idle again and the master decides
+//                      alive (run)               heartbeat while a run computes, every
+//                                                heartbeat interval (FarmSettings)
 //
 // Messages are small (eager sends: MPI_Send returns at once). Nobody waits in a blocking
 // receive: Open MPI's blocking receives busy-poll a core, so both sides poll with MPI_Iprobe
@@ -18,10 +22,19 @@
 #include <optional>
 
 #include "engine/farm/run_report.hpp"
+#include "engine/farm/worker_fault.hpp"
 
 namespace orowan::engine::messages {
 
-enum Tag : int { assign = 1, stop = 2, quit = 3, checkpointed = 11, report = 12 };
+enum Tag : int {
+  assign = 1,
+  stop = 2,
+  quit = 3,
+  checkpointed = 11,
+  report = 12,
+  fault = 13,
+  alive = 14
+};
 
 struct Received {
   int source = 0;
@@ -47,5 +60,11 @@ Checkpointed receive_checkpointed(MPI_Comm communicator, int worker);
 
 void send_report(MPI_Comm communicator, const RunReport& report);
 RunReport receive_report(MPI_Comm communicator, int worker);
+
+void send_fault(MPI_Comm communicator, const WorkerFault& fault);
+WorkerFault receive_fault(MPI_Comm communicator, int worker);
+
+void send_alive(MPI_Comm communicator, std::size_t run);
+void receive_alive(MPI_Comm communicator, int worker);
 
 }  // namespace orowan::engine::messages

@@ -15,17 +15,56 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// The state a shear run starts from: its relaxation's last kernel state.
-kernel::Checkpoint relaxed_state(const PlannedRun& relaxation, const std::string& directory) {
+// The relaxation's kernel state recomputed (deterministic: the state it ended in, bit for bit,
+// since checkpoints and stop requests do not change a trajectory), and stored again.
+kernel::Checkpoint recompute_relaxed_state(const PlannedRun& relaxation,
+                                           const std::string& directory, const RunHooks& hooks) {
+  kernel::Simulation simulation(relaxation.scene);
+  simulation.start_relaxation();
+  DriveHooks drive_hooks;
+  // Asked for its side effects only (a worker's heartbeat; a stop request is remembered and
+  // honoured at the shear run's first step): a relaxation is short.
+  if (hooks.stop_requested)
+    drive_hooks.stop_requested = [&] { return hooks.stop_requested(), false; };
+  drive_run(simulation, recording_only(relaxation.steps, relaxation.record_interval), nullptr,
+            drive_hooks);
+  RunCheckpoint relaxed;
+  relaxed.run_id = relaxation.id;
+  relaxed.state = simulation.checkpoint();
+  write_checkpoint_file(relaxed_state_path(directory, relaxation.id), relaxed);
+  return std::move(relaxed.state);
+}
+
+// The state a shear run starts from: its relaxation's last kernel state, recomputed if its
+// file is missing (the checkpoint directory removed) or damaged (moved aside first).
+kernel::Checkpoint relaxed_state(const PlannedRun& relaxation, const std::string& directory,
+                                 const RunHooks& hooks) {
   const std::string path = relaxed_state_path(directory, relaxation.id);
-  std::optional<RunCheckpoint> stored = read_checkpoint_file(path, relaxation.id);
-  if (!stored) {
-    throw std::runtime_error(fmt::format(
-        "the relaxed state of relaxation {} is missing ('{}'); run the campaign again to "
-        "recompute it",
-        relaxation.id, path));
+  try {
+    if (std::optional<RunCheckpoint> stored = read_checkpoint_file(path, relaxation.id))
+      return std::move(stored->state);
+    spdlog::warn("the relaxed state of relaxation {} is missing ('{}'): recomputing it",
+                 relaxation.id, path);
+  } catch (const DamagedCheckpoint& damage) {
+    const std::string aside = move_aside(path);
+    spdlog::warn("damaged relaxed state of relaxation {}: {}; moved to '{}', recomputing it",
+                 relaxation.id, damage.what(), aside);
   }
-  return std::move(stored->state);
+  return recompute_relaxed_state(relaxation, directory, hooks);
+}
+
+// The run's checkpoint, if it has a usable one; a damaged one is moved aside and the run
+// starts again from its last good state (its relaxed state or its beginning).
+std::optional<RunCheckpoint> usable_checkpoint(const PlannedRun& planned, const std::string& path) {
+  try {
+    return read_checkpoint_file(path, planned.id);
+  } catch (const DamagedCheckpoint& damage) {
+    const std::string aside = move_aside(path);
+    spdlog::warn("damaged checkpoint of run {}: {}; moved to '{}', the run starts again from {}",
+                 planned.id, damage.what(), aside,
+                 planned.kind == RunKind::shear ? "its relaxed state" : "its beginning");
+    return std::nullopt;
+  }
 }
 
 }  // namespace
@@ -40,7 +79,7 @@ ExecutedRun execute_run(const RunPlan& plan, std::size_t run,
   ExecutedRun result;
   kernel::Simulation simulation(planned.scene);
   double wall_before = 0.0;
-  if (std::optional<RunCheckpoint> checkpoint = read_checkpoint_file(checkpoint_path, planned.id)) {
+  if (std::optional<RunCheckpoint> checkpoint = usable_checkpoint(planned, checkpoint_path)) {
     simulation.restore(checkpoint->state);
     result.series = std::move(checkpoint->series);
     result.snapshots = std::move(checkpoint->snapshots);
@@ -48,7 +87,8 @@ ExecutedRun execute_run(const RunPlan& plan, std::size_t run,
     result.restarts = checkpoint->restarts + 1;
     spdlog::debug("run {}: resumed from its checkpoint at step {}", planned.id, simulation.step());
   } else if (shear) {
-    simulation.restore(relaxed_state(plan.runs.at(planned.relaxation_index), checkpoint_directory));
+    simulation.restore(
+        relaxed_state(plan.runs.at(planned.relaxation_index), checkpoint_directory, hooks));
     simulation.start_shear(planned.shear);
   } else {
     simulation.start_relaxation();

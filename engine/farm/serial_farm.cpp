@@ -23,14 +23,22 @@ FarmOutcome run_serially(const Store& store, const RunPlan& plan, Bookkeeper& bo
                                bookkeeper.log_progress_if_due();
                              },
                          .instruments = settings.instruments};
-    const RunReport report =
-        perform_run(store, plan, *run, settings.checkpoint_directory, hooks, /*rank=*/0);
+    RunReport report;
+    try {
+      report = perform_run(store, plan, *run, settings.checkpoint_directory, hooks, /*rank=*/0);
+    } catch (...) {
+      // As a worker would report it (worker_fault.hpp): a resource fault stops the campaign.
+      bookkeeper.fault(current_fault(*run));
+      if (bookkeeper.resource_fault()) break;
+      continue;
+    }
     bookkeeper.finish(report);
     interrupted = report.outcome == RunOutcome::interrupted;
     if (!interrupted && settings.run_ended) settings.run_ended(report);
     bookkeeper.log_progress_if_due();
   }
   bookkeeper.log_summary();
+  if (bookkeeper.resource_fault()) return FarmOutcome::resource_fault;
   return bookkeeper.complete() ? FarmOutcome::complete : FarmOutcome::interrupted;
 }
 

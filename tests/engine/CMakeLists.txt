@@ -1,6 +1,7 @@
 # Engine tests: HDF5 wrappers, store, lock file, scheduler, checkpoints and resume (label
 # `engine`), and whole campaigns under mpirun with 1, 2 and 4 ranks (labels `engine;mpi`).
 add_executable(engine_tests
+  damaged_checkpoint_test.cpp
   hdf5_wrappers_test.cpp
   lock_file_test.cpp
   run_driver_test.cpp
@@ -22,7 +23,10 @@ set(OROWAN_CAMPAIGN_TESTS
   campaign_refusals       # unstable dt + blow-up, store in use, foreign store, extension
   campaign_adaptive_stop  # early stops recorded, kill/resume stops at the same step, reducer
   campaign_snapshot_resume  # snapshots: SIGTERM, resume on 1 rank: identical /results
-  campaign_time_step_verdict)  # validity verdict, stable dt per run, same strains, ranks, resume
+  campaign_time_step_verdict  # validity verdict, stable dt per run, same strains, ranks, resume
+  campaign_storage_faults  # disk too small / full mid-run / read-only: exit 5 in seconds, resume
+  campaign_damage          # truncated, flipped checkpoints and relaxed state; directory removed
+  campaign_lost_worker)    # a worker SIGKILLed or SIGSTOPped: the job ends in seconds, resume
 string(REPLACE ";" " " OROWAN_MPIEXEC_FLAG_TEXT "${OROWAN_MPIEXEC_FLAGS}")
 foreach(test ${OROWAN_CAMPAIGN_TESTS})
   add_test(NAME engine_${test}
@@ -31,3 +35,5 @@ foreach(test ${OROWAN_CAMPAIGN_TESTS})
   set_tests_properties(engine_${test} PROPERTIES LABELS "engine;mpi" TIMEOUT 600)
 endforeach()
 set_tests_properties(engine_campaign_refusals PROPERTIES LABELS "engine;mpi;hard")
+# Mounts a tmpfs: skipped (exit 77) unless run as root, as in CI.
+set_tests_properties(engine_campaign_storage_faults PROPERTIES SKIP_RETURN_CODE 77)

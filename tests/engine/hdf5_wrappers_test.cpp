@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -96,7 +97,11 @@ TEST_F(Hdf5Wrappers, ErrorsNameTheFileAndTheCause) {
     File::open(path("absent.h5"), File::Mode::read_only, serial_file_access());
     FAIL() << "opening a missing file must throw";
   } catch (const Error& error) {
-    EXPECT_NE(std::string(error.what()).find("absent.h5"), std::string::npos) << error.what();
+    // One line: the operation, the file and the system's cause, not HDF5's whole stack.
+    const std::string message = error.what();
+    EXPECT_EQ(message,
+              "HDF5: cannot open file '" + path("absent.h5") + "': No such file or directory");
+    EXPECT_EQ(error.system_errno, ENOENT);
   }
   File file = File::create(path("bounds.h5"), serial_file_access());
   const Dataset column = create_column<double>(file, "x", 2, 0.0);

@@ -175,13 +175,15 @@ TEST_F(RunExecutorTest, ShearRunStartsFromTheStoredRelaxedState) {
   EXPECT_EQ(executed.state.vx, simulation.particles().vx);
 }
 
-TEST_F(RunExecutorTest, MissingRelaxedStateIsAClearError) {
-  try {
-    execute_run(plan_, plan_.relaxation_count, directory("empty"), {});
-    FAIL() << "a shear run without its relaxed state must not start";
-  } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find("relaxed state"), std::string::npos) << error.what();
-  }
+// The checkpoint directory lost: the shear run recomputes its relaxation's state (the same
+// state, bit for bit: damaged_checkpoint_test.cpp) and stores it again for the other runs.
+TEST_F(RunExecutorTest, MissingRelaxedStateIsRecomputedAndStored) {
+  const PlannedRun& shear = plan_.runs[plan_.relaxation_count];
+  EXPECT_EQ(execute_run(plan_, plan_.relaxation_count, directory("empty"), {}).outcome,
+            RunOutcome::completed);
+  const std::string relaxed =
+      relaxed_state_path(directory("empty"), plan_.runs[shear.relaxation_index].id);
+  EXPECT_TRUE(std::filesystem::exists(relaxed));
 }
 
 }  // namespace
