@@ -9,6 +9,7 @@ add_executable(engine_tests
   scheduler_test.cpp
   stopping_rule_test.cpp
   store_test.cpp
+  worker_fault_test.cpp
   mpi_test_main.cpp)
 target_link_libraries(engine_tests PRIVATE orowan_engine GTest::gtest)
 gtest_discover_tests(engine_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
