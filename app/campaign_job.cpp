@@ -18,6 +18,10 @@
 namespace orowan::app {
 namespace {
 
+static_assert(engine::internal_error_abort_code == internal_error);
+static_assert(engine::resource_fault_abort_code == resource_fault);
+static_assert(engine::worker_lost_abort_code == worker_lost);
+
 // This process's rank as the launcher announces it, for use before MPI_Init (0 without one).
 int launcher_rank() {
   for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK"})

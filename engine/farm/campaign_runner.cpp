@@ -254,7 +254,8 @@ CampaignRunResult run_campaign(const CampaignRunOptions& options, MPI_Comm world
       // only an abort ends the job now. The store is as after a kill -9: resumable.
       const WorkerFault error = current_fault(0);
       spdlog::error("master: {}; aborting the job (run it again to resume)", error.cause);
-      mpi::Environment::abort(error.kind == FaultKind::resource ? 5 : 1);
+      mpi::Environment::abort(error.kind == FaultKind::resource ? resource_fault_abort_code
+                                                                : internal_error_abort_code);
     }
     if (outcome == FarmOutcome::worker_lost) {
       // The silent worker can join no collective call: end the job, keeping what is stored.
@@ -263,7 +264,7 @@ CampaignRunResult run_campaign(const CampaignRunOptions& options, MPI_Comm world
           "campaign '{}' aborted: a worker stopped answering; every other running run is "
           "checkpointed in {}/; run the same command again to resume",
           campaign.name, checkpoints);
-      mpi::Environment::abort(6);
+      mpi::Environment::abort(worker_lost_abort_code);
     }
   } else {
     run_worker(communicator.get(), store, plan, settings);

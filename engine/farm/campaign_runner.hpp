@@ -53,6 +53,12 @@ struct CampaignRunOptions {
 // ends the job in MPI_Abort with exit code 6 (farm.hpp), after the others have checkpointed.
 enum class CampaignRunResult { complete, interrupted, resource_fault };
 
+// Exit codes of a job that rank 0 has to end with MPI_Abort (no collective close is possible
+// any more); the same numbers as `orowan run`'s (app/commands.hpp, which checks they agree).
+inline constexpr int internal_error_abort_code = 1;
+inline constexpr int resource_fault_abort_code = 5;  // an error on rank 0 the storage caused
+inline constexpr int worker_lost_abort_code = 6;     // a worker stopped answering
+
 // Collective over `world`. Throws the same exception on every rank: CampaignError (bad
 // campaign), ForeignStore, OtherBuildStore, StoreError (unusable store), StoreBusy (lock held by a
 // live run), StorageFault (too little free space to start, storage_fault.hpp).
