@@ -63,7 +63,11 @@ def present(tables):
 
 
 def run(command):
-    return subprocess.run(command, check=True, capture_output=True, text=True, cwd=ROOT)
+    # `orowan plan`'s costs use the speed of the kernel path that would run: the baseline path
+    # (every x86-64-v3 CPU has it) makes the page the same on every machine.
+    environment = dict(os.environ, OROWAN_KERNEL_PATH="v3")
+    return subprocess.run(command, check=True, capture_output=True, text=True, cwd=ROOT,
+                          env=environment)
 
 
 def number(row, key):

@@ -1,6 +1,7 @@
 # Engine tests: HDF5 wrappers, store, lock file, scheduler, checkpoints and resume (label
 # `engine`), and whole campaigns under mpirun with 1, 2 and 4 ranks (labels `engine;mpi`).
 add_executable(engine_tests
+  damaged_checkpoint_test.cpp
   hdf5_wrappers_test.cpp
   kernel_path_provenance_test.cpp
   lock_file_test.cpp
@@ -9,6 +10,7 @@ add_executable(engine_tests
   scheduler_test.cpp
   stopping_rule_test.cpp
   store_test.cpp
+  worker_fault_test.cpp
   mpi_test_main.cpp)
 target_link_libraries(engine_tests PRIVATE orowan_engine GTest::gtest)
 gtest_discover_tests(engine_tests PROPERTIES LABELS engine DISCOVERY_TIMEOUT 60)
@@ -24,7 +26,10 @@ set(OROWAN_CAMPAIGN_TESTS
   campaign_adaptive_stop  # early stops recorded, kill/resume stops at the same step, reducer
   campaign_snapshot_resume  # snapshots: SIGTERM, resume on 1 rank: identical /results
   campaign_time_step_verdict  # validity verdict, stable dt per run, same strains, ranks, resume
-  campaign_kernel_path)  # a store continues on its recorded kernel path only
+  campaign_kernel_path     # a store continues on its recorded kernel path only
+  campaign_storage_faults  # disk too small / full mid-run / read-only: exit 5 in seconds, resume
+  campaign_damage          # truncated, flipped checkpoints and relaxed state; directory removed
+  campaign_lost_worker)    # a worker SIGKILLed or SIGSTOPped: the job ends in seconds, resume
 string(REPLACE ";" " " OROWAN_MPIEXEC_FLAG_TEXT "${OROWAN_MPIEXEC_FLAGS}")
 foreach(test ${OROWAN_CAMPAIGN_TESTS})
   add_test(NAME engine_${test}
@@ -34,3 +39,5 @@ foreach(test ${OROWAN_CAMPAIGN_TESTS})
 endforeach()
 set_tests_properties(engine_campaign_refusals PROPERTIES LABELS "engine;mpi;hard")
 set_tests_properties(engine_campaign_kernel_path PROPERTIES SKIP_RETURN_CODE 77)
+# Mounts a tmpfs: skipped (exit 77) unless run as root, as in CI.
+set_tests_properties(engine_campaign_storage_faults PROPERTIES SKIP_RETURN_CODE 77)
