@@ -74,6 +74,11 @@ add_subdirectory(reference)   # the same scene written for LAMMPS (tests, bench)
 # and the documentation the README and `--help` texts point to.
 install(DIRECTORY campaigns/ DESTINATION share/orowan/campaigns FILES_MATCHING PATTERN "*.yaml")
 install(FILES README.md DESTINATION share/doc/orowan)
+# The Python reader as a pip-installable project: `pip install P/share/orowan/python`.
+install(DIRECTORY python/ DESTINATION share/orowan/python
+        PATTERN "__pycache__" EXCLUDE PATTERN "*.egg-info" EXCLUDE PATTERN "build" EXCLUDE)
+# The batch script that `orowan plan --walltime` names in its sbatch line.
+install(PROGRAMS slurm/campaign.sbatch DESTINATION share/orowan/slurm)
 install(DIRECTORY docs/ DESTINATION share/doc/orowan/docs)
 
 if(OROWAN_BUILD_TESTS)

@@ -34,11 +34,14 @@ std::string format_utc(std::time_t time) {
   return text;
 }
 
-CampaignTiming campaign_timing(const StoreRuns& runs, bool campaign_running, std::time_t now) {
+CampaignTiming campaign_timing(const StoreRuns& runs, bool campaign_running,
+                               std::optional<std::time_t> job_start, std::time_t now) {
   CampaignTiming timing;
+  if (campaign_running) timing.job_start = job_start;
   std::size_t running = 0;
+  double ended_estimate = 0.0, ended_wall_seconds = 0.0;
   for (std::size_t row = 0; row < runs.size(); ++row) {
-    if (runs.records[row].status == engine::RunStatus::running) ++running;
+    const double estimate = runs.estimated_core_seconds[row];
     if (!runs.ended(row)) {
       ++timing.remaining_runs;
       timing.remaining_particle_steps += runs.remaining_particle_steps(row);
@@ -46,11 +49,24 @@ CampaignTiming campaign_timing(const StoreRuns& runs, bool campaign_running, std
       const double left = runs.steps[row] > 0 ? runs.remaining_particle_steps(row) /
                                                     runs.planned_particle_steps(row)
                                               : 0.0;
-      timing.remaining_core_seconds += runs.estimated_core_seconds[row] * left;
+      timing.remaining_core_seconds += estimate * left;
+      if (runs.records[row].status == engine::RunStatus::running) {
+        ++running;
+        timing.job_core_seconds += estimate * (1.0 - left);  // to its last checkpoint
+      }
       continue;
     }
     const std::optional<std::time_t> finished = parse_utc(runs.provenance[row].finished_utc);
     if (!finished) continue;  // e.g. a shear run failed with its relaxation, never computed
+    const double wall_seconds = runs.provenance[row].wall_seconds;
+    ended_estimate += estimate;
+    ended_wall_seconds += wall_seconds;
+    if (timing.job_start && *finished >= *timing.job_start) {
+      // a resumed run: only the part of its compute time that falls into this job
+      const double in_job = static_cast<double>(*finished - *timing.job_start);
+      timing.job_core_seconds +=
+          estimate * (wall_seconds > in_job ? std::max(in_job, 0.0) / wall_seconds : 1.0);
+    }
     ++timing.ended_runs;
     timing.ended_particle_steps += static_cast<double>(runs.particles[row]) *
                                    static_cast<double>(runs.records[row].steps_done);
@@ -69,12 +85,17 @@ CampaignTiming campaign_timing(const StoreRuns& runs, bool campaign_running, std
     timing.runs_per_hour = static_cast<double>(timing.ended_runs) * 3600.0 / timing.elapsed_seconds;
     timing.particle_steps_per_second = timing.ended_particle_steps / timing.elapsed_seconds;
   }
+  if (ended_estimate > 0.0 && ended_wall_seconds > 0.0)
+    timing.cost_model_slowness = ended_wall_seconds / ended_estimate;
+  const double job_seconds = timing.job_start ? static_cast<double>(now - *timing.job_start) : 0.0;
   if (timing.remaining_runs == 0) {
     timing.basis = EtaBasis::none_left;
-  } else if (timing.particle_steps_per_second && *timing.particle_steps_per_second > 0.0) {
+  } else if (!campaign_running) {
+    timing.basis = EtaBasis::unknown;
+  } else if (timing.job_core_seconds > 0.0 && job_seconds > 0.0) {
     timing.basis = EtaBasis::measured;
-    timing.eta_seconds = timing.remaining_particle_steps / *timing.particle_steps_per_second;
-  } else if (campaign_running && running > 0) {
+    timing.eta_seconds = timing.remaining_core_seconds * job_seconds / timing.job_core_seconds;
+  } else if (running > 0) {
     timing.basis = EtaBasis::cost_model;
     timing.eta_seconds = timing.remaining_core_seconds / static_cast<double>(running);
   }

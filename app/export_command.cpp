@@ -197,7 +197,7 @@ void add_export_command(CLI::App& app, int& exit_code) {
       "--snapshot", options->snapshot,
       "a shear run's K-th snapshot (0-based; negative: the final configuration)");
   CLI::Option* all_snapshots =
-      command->add_flag("--all-snapshots", options->all_snapshots,
+      command->add_flag("--all_snapshots,--all-snapshots", options->all_snapshots,
                         "every snapshot of a shear run, one frame each (a trajectory)");
   snapshot->excludes(state)->excludes(all_snapshots);
   all_snapshots->excludes(state);

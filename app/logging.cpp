@@ -66,6 +66,9 @@ void set_up_logging(ColorChoice choice) {
   const spdlog::level::level_enum level = spdlog::default_logger()->level();
   auto logger = std::make_shared<spdlog::logger>("", stderr_sink(colors_log(choice)));
   logger->set_level(level);
+  // The time stamp of `orowan run`'s lines (app/campaign_job.cpp adds the rank), so that the
+  // logs of every subcommand read alike.
+  logger->set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
   spdlog::set_default_logger(std::move(logger));
 }
 

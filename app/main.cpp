@@ -9,6 +9,7 @@
 
 #include "app/commands.hpp"
 #include "app/logging.hpp"
+#include "app/option_suggestion.hpp"
 #include "support/build_info.hpp"
 
 int main(int argc, char** argv) {
@@ -41,6 +42,10 @@ int main(int argc, char** argv) {
   orowan::app::add_export_command(app, exit_code);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::ExtrasError& error) {
+    app.exit(error);
+    orowan::app::suggest_options(app);
+    return orowan::app::bad_input;
   } catch (const CLI::ParseError& error) {
     return app.exit(error) == 0 ? 0 : orowan::app::bad_input;
   } catch (const std::exception& error) {

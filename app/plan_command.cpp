@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
@@ -21,8 +22,6 @@
 #include "app/duration_text.hpp"
 #include "app/logging.hpp"
 #include "app/output_location.hpp"
-#include "engine/campaign/spin_warning.hpp"
-#include "support/wrapped_text.hpp"
 #include "engine/campaign/campaign.hpp"
 #include "engine/campaign/cost_model.hpp"
 #include "engine/campaign/expected_cost.hpp"
@@ -31,7 +30,9 @@
 #include "engine/campaign/memory_estimate.hpp"
 #include "engine/campaign/run_plan.hpp"
 #include "engine/campaign/schedule_estimate.hpp"
+#include "engine/campaign/spin_warning.hpp"
 #include "engine/store/store_size.hpp"
+#include "support/wrapped_text.hpp"
 
 namespace orowan::app {
 namespace {
@@ -51,24 +52,47 @@ std::string duration(double seconds) {
   return duration_text(seconds);
 }
 
+// What the sbatch line names, as absolute paths, so that it runs from any folder: this very
+// binary, the batch script installed beside it (bin/../share/orowan/slurm/) or else the source
+// tree's, and the campaign.
+struct SubmitPaths {
+  std::string orowan, batch_script, campaign;
+};
+
+SubmitPaths submit_paths(const std::string& campaign_path) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::path executable = fs::read_symlink("/proc/self/exe", error);
+  SubmitPaths paths{.orowan = error ? std::string("orowan") : executable.string(),
+                    .batch_script = OROWAN_SBATCH_SOURCE,
+                    .campaign = fs::absolute(campaign_path).lexically_normal().string()};
+  if (!error) {
+    const fs::path installed =
+        executable.parent_path() / ".." / "share" / "orowan" / "slurm" / "campaign.sbatch";
+    if (fs::is_regular_file(installed)) paths.batch_script = fs::weakly_canonical(installed);
+  }
+  return paths;
+}
+
 std::string describe(const engine::PlannedRun& run) {
   const kernel::Scene& s = run.scene;
-  std::string text = fmt::format("{} ({},{}) alpha {} e {}",
+  std::string text = fmt::format("{} ({},{}) alpha {} restitution {}",
                                  run.kind == engine::RunKind::relaxation ? "relaxation" : "shear",
                                  s.shape.cells_x, s.shape.rows, s.shape.alpha, s.restitution);
   if (run.kind == engine::RunKind::shear) {
-    text += fmt::format(" shear_rate {} mu_p {}", run.shear.shear_rate, run.shear.friction);
+    text += fmt::format(" shear_rate {} friction {}", run.shear.shear_rate, run.shear.friction);
   }
   return text;
 }
 
 void print_runs(const engine::RunPlan& plan) {
-  fmt::print("{:>5} {:16} {:>10} {:>4} {:>4} {:>6} {:>4} {:>10} {:>7} {:>9} {:>10}\n", "index",
-             "id", "kind", "N_x", "N_y", "alpha", "e", "shear_rate", "mu_p", "steps", "core-s");
+  fmt::print("{:>5} {:16} {:>10} {:>4} {:>4} {:>6} {:>11} {:>10} {:>8} {:>9} {:>10}\n", "index",
+             "id", "kind", "N_x", "N_y", "alpha", "restitution", "shear_rate", "friction", "steps",
+             "core-s");
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
     const engine::PlannedRun& run = plan.runs[i];
     const bool shear = run.kind == engine::RunKind::shear;
-    fmt::print("{:>5} {:16} {:>10} {:>4} {:>4} {:>6} {:>4} {:>10} {:>7} {:>9} {:>10.4g}\n", i,
+    fmt::print("{:>5} {:16} {:>10} {:>4} {:>4} {:>6} {:>11} {:>10} {:>8} {:>9} {:>10.4g}\n", i,
                run.id, shear ? "shear" : "relaxation", run.scene.shape.cells_x,
                run.scene.shape.rows, run.scene.shape.alpha, run.scene.restitution,
                shear ? fmt::format("{}", run.shear.shear_rate) : "-",
@@ -158,10 +182,10 @@ void print_cluster(const PlanOptions& options, const engine::RunPlan& plan,
       "time-limit signal loses nothing)\n",
       campaign.protocol.checkpoint_interval, duration(checkpoint_seconds));
   const long minutes = std::lround(*options.walltime_hours * 60.0);
-  fmt::print(
-      "  submit:         OROWAN=$PWD/build/orowan sbatch --ntasks={} --time={}:{:02}:00 "
-      "slurm/campaign.sbatch {}\n",
-      shape.cores, minutes / 60, minutes % 60, campaign.source_path);
+  const SubmitPaths submit = submit_paths(campaign.source_path);
+  fmt::print("  submit:         OROWAN={} sbatch --ntasks={} --time={}:{:02}:00 {} {}\n",
+             submit.orowan, shape.cores, minutes / 60, minutes % 60, submit.batch_script,
+             submit.campaign);
   if (shape.schedule.efficiency() < 0.8) {
     const double useful_cores = shape.schedule.busy_core_seconds / shape.schedule.critical_path;
     fmt::print(
@@ -370,17 +394,17 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                    "time limit of one batch job [hours]: prints the cluster job shape")
       ->check(CLI::PositiveNumber);
   command
-      ->add_option("--stop-margin", options->stop_margin_seconds,
+      ->add_option("--stop_margin,--stop-margin", options->stop_margin_seconds,
                    "seconds before the time limit at which the job checkpoints and exits "
                    "(sbatch --signal=B:USR1@SECONDS)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   command
-      ->add_option("--speed-frictionless", options->speed_frictionless,
+      ->add_option("--speed_frictionless,--speed-frictionless", options->speed_frictionless,
                    "kernel speed to assume, particle-steps/s per core at mu_p = 0")
       ->check(CLI::PositiveNumber);
   command
-      ->add_option("--speed-frictional", options->speed_frictional,
+      ->add_option("--speed_frictional,--speed-frictional", options->speed_frictional,
                    "kernel speed to assume, particle-steps/s per core at mu_p > 0")
       ->check(CLI::PositiveNumber);
   command->add_flag("--calibrate", options->calibrate,

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/parameter_validators.hpp"
 #include "engine/campaign/campaign.hpp"
 #include "engine/store/lock_file.hpp"
 #include "hdf5/error.hpp"
@@ -100,14 +101,25 @@ int reduce(const ReduceArguments& arguments) {
     spdlog::error("{}", error.what());
     return bad_input;
   }
+  if (reduction.runs.empty()) {
+    // Empty tables and figures would look like a reduction that went wrong.
+    spdlog::warn(
+        "{}: no shear run has finished yet, so there is nothing to reduce and no table or "
+        "figure is written (`orowan status {}` shows where the campaign stands)",
+        arguments.store, arguments.store);
+    return done;
+  }
   std::cout << reduce::format_report(reduction) << std::flush;
 
   reduce::write_reduction(arguments.store, reduction);
   const std::string csv =
       arguments.csv.empty() ? beside_store(arguments.store, ".reduced.csv") : arguments.csv;
   reduce::write_csv(csv, reduction.runs);
+  const std::string units = reduce::csv_units_path(csv);
+  reduce::write_csv_units(units);
   lock->release();
-  spdlog::info("reduced table: {}:/results/reduced and {}", arguments.store, csv);
+  spdlog::info("reduced table: {}:/results/reduced and {} (units: {})", arguments.store, csv,
+               units);
 
   if (arguments.no_figures) return done;
   const std::string figures =
@@ -136,20 +148,21 @@ void add_reduce_command(CLI::App& app, int& exit_code) {
   command->add_option("store", arguments->store, "HDF5 store of a campaign")
       ->required()
       ->check(CLI::ExistingFile);
+  check_shown(command
+                  ->add_option("--window,--steady_fraction,--steady-fraction", arguments->window,
+                               "final fraction of each recorded series averaged for steady values "
+                               "(simulate's --steady_fraction)")
+                  ->capture_default_str(),
+              CLI::Validator(
+                  [](const std::string& text) {
+                    double value = 0.0;
+                    const bool number = CLI::detail::lexical_cast(text, value);
+                    return number && value > 0.0 && value <= 1.0 ? std::string()
+                                                                 : std::string("must be in (0, 1]");
+                  },
+                  "in (0, 1]"));
   command
-      ->add_option("--window", arguments->window,
-                   "final fraction of each recorded series averaged for steady values")
-      ->capture_default_str()
-      ->check(CLI::Validator(
-          [](const std::string& text) {
-            double value = 0.0;
-            const bool number = CLI::detail::lexical_cast(text, value);
-            return number && value > 0.0 && value <= 1.0 ? std::string()
-                                                         : std::string("must be in (0, 1]");
-          },
-          "in (0, 1]"));
-  command
-      ->add_option("--regime-threshold", arguments->regime_threshold,
+      ->add_option("--regime_threshold,--regime-threshold", arguments->regime_threshold,
                    "single-dislocation regime: N(6-Z) alpha^{3/2} <= this")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
@@ -157,16 +170,16 @@ void add_reduce_command(CLI::App& app, int& exit_code) {
                       "CSV file of the reduced table [default: STORE's name + .reduced.csv]");
   command->add_option("--figures", arguments->figures,
                       "directory of the figures (PNG and PDF) [default: STORE's name + _figures]");
-  command->add_flag("--no-figures", arguments->no_figures, "skip the figures");
+  command->add_flag("--no_figures,--no-figures", arguments->no_figures, "skip the figures");
   command
-      ->add_option("--plateau-size", arguments->plateau_size,
+      ->add_option("--plateau_size,--plateau-size", arguments->plateau_size,
                    "plateau fit only over this size, e.g. --plateau-size 400 40")
       ->expected(2);
   command
-      ->add_option("--plateau-restitution", arguments->plateau_restitution,
+      ->add_option("--plateau_restitution,--plateau-restitution", arguments->plateau_restitution,
                    "plateau fit only over this nominal e")
-      ->check(CLI::Range(0.0, 1.0));
-  command->add_flag("--include-invalid", arguments->include_invalid,
+      ->check(in_closed_interval(0.0, 1.0));
+  command->add_flag("--include_invalid,--include-invalid", arguments->include_invalid,
                     "fit runs whose validity verdict failed too (they are left out by default; "
                     "numerically_valid and validity_reason in the table say why)");
   command

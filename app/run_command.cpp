@@ -26,10 +26,11 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->check(CLI::ExistingFile);
   command->add_option("--store", options->store_path,
                       "store file to use instead of the campaign's `store`");
-  command->add_flag("--allow-unstable-time-step", options->allow_unstable_time_step,
+  command->add_flag("--allow_unstable_time_step,--allow-unstable-time-step",
+                    options->allow_unstable_time_step,
                     "accept a time step above the stability bound (the blow-up detector still "
                     "watches every run and marks a run that blows up as failed)");
-  command->add_flag("--allow-other-build", options->allow_other_build,
+  command->add_flag("--allow_other_build,--allow-other-build", options->allow_other_build,
                     "resume or extend a store written by another build of orowan (refused by "
                     "default: its runs would not continue bit for bit); recorded in "
                     "/provenance/continued_by");

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "app/parameter_names.hpp"
+
 namespace orowan::app {
 namespace {
 
@@ -66,10 +68,11 @@ RunFilter parse_run_filter(const std::string& text) {
     throw std::invalid_argument(
         fmt::format("{}: expected KEY=VALUE[,VALUE...] with KEY one of {}", text, filter_keys()));
   }
-  RunFilter filter{.key = text.substr(0, equals), .values = {}, .text = text};
+  RunFilter filter{.key = campaign_key(text.substr(0, equals)), .values = {}, .text = text};
   if (std::find(keys.begin(), keys.end(), filter.key) == keys.end()) {
     throw std::invalid_argument(
-        fmt::format("{}: unknown key '{}': expected one of {}", text, filter.key, filter_keys()));
+        fmt::format("{}: unknown key '{}': expected one of {} (or the aliases rate, mu_p, e)", text,
+                    filter.key, filter_keys()));
   }
   const std::string values = text.substr(equals + 1);
   std::size_t begin = 0;

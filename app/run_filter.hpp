@@ -2,10 +2,11 @@
 // `status --where KEY=VALUE[,VALUE...]`: selecting runs by their parameters.
 //
 // KEY is a name of the campaign file: N_x, N_y, alpha, shear_rate, friction, restitution, or
-// kind (relaxation, shear). Several values of one filter select a run that has any of them;
-// several filters select a run that passes all of them. Numbers compare to a relative 1e-9, so
-// 1e-4 and 0.0001 are the same friction. A relaxation has no shear rate and no friction (the
-// store holds 0 for them), so a filter on shear_rate or friction selects shear runs only.
+// kind (relaxation, shear), or an alias (rate, mu_p, e: app/parameter_names.hpp). Several values of
+// one filter select a run that has any of them; several filters select a run that passes all of
+// them. Numbers compare to a relative 1e-9, so 1e-4 and 0.0001 are the same friction. A relaxation
+// has no shear rate and no friction (the store holds 0 for them), so a filter on shear_rate or
+// friction selects shear runs only.
 
 #include <string>
 #include <vector>

@@ -6,6 +6,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "app/parameter_names.hpp"
+
 namespace orowan::app {
 namespace {
 
@@ -70,11 +72,11 @@ std::vector<std::string> parse_group_axes(const std::string& text) {
   std::size_t begin = 0;
   while (begin <= text.size()) {
     const std::size_t comma = std::min(text.find(',', begin), text.size());
-    const std::string axis = text.substr(begin, comma - begin);
+    const std::string axis = campaign_key(text.substr(begin, comma - begin));
     if (std::find(group_axes.begin(), group_axes.end(), axis) == group_axes.end()) {
       throw std::invalid_argument(fmt::format(
           "{}: unknown axis '{}': expected a comma-separated list of size, alpha, restitution, "
-          "shear_rate, friction, kind",
+          "shear_rate, friction, kind (or the aliases rate, mu_p, e)",
           text, axis));
     }
     if (std::find(axes.begin(), axes.end(), axis) != axes.end()) {
@@ -86,19 +88,11 @@ std::vector<std::string> parse_group_axes(const std::string& text) {
   return axes;
 }
 
-std::vector<std::string> key_titles(const std::vector<std::string>& axes, KeyNames names) {
+std::vector<std::string> key_titles(const std::vector<std::string>& axes) {
   std::vector<std::string> titles;
   for (const std::string& axis : axes) {
     if (axis == "size") {
       titles.insert(titles.end(), {"N_x", "N_y"});
-    } else if (names == KeyNames::campaign_file) {
-      titles.push_back(axis);
-    } else if (axis == "restitution") {
-      titles.push_back("e");
-    } else if (axis == "friction") {
-      titles.push_back("mu_p");
-    } else if (axis == "shear_rate") {
-      titles.push_back("rate");
     } else {
       titles.push_back(axis);
     }

@@ -25,7 +25,8 @@ inline constexpr std::array<const char*, 6> group_axes = {"size",       "alpha",
                                                           "shear_rate", "friction", "kind"};
 inline constexpr const char* default_group_axes = "size,alpha,restitution";
 
-// Parses "size,alpha,restitution"; throws std::invalid_argument naming the unknown axis.
+// Parses "size,alpha,restitution" (aliases rate, mu_p, e accepted); throws std::invalid_argument
+// naming the unknown axis.
 std::vector<std::string> parse_group_axes(const std::string& text);
 
 struct RunGroup {
@@ -38,10 +39,8 @@ struct RunGroup {
 };
 
 // The column titles of the key for `axes`: size -> "N_x", "N_y"; the others by their name in
-// the campaign file (JSON), or short for the text table (restitution -> "e", friction ->
-// "mu_p", shear_rate -> "rate").
-enum class KeyNames { campaign_file, table };
-std::vector<std::string> key_titles(const std::vector<std::string>& axes, KeyNames names);
+// the campaign file, in the text table and in JSON alike.
+std::vector<std::string> key_titles(const std::vector<std::string>& axes);
 
 // The runs of `rows` in groups by `axes`, sorted by their key.
 std::vector<RunGroup> group_runs(const StoreRuns& runs, const std::vector<std::size_t>& rows,

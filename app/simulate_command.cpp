@@ -22,6 +22,7 @@
 #include "app/campaign_job.hpp"
 #include "app/commands.hpp"
 #include "app/logging.hpp"
+#include "app/parameter_names.hpp"
 #include "app/parameter_validators.hpp"
 #include "engine/campaign/campaign.hpp"
 #include "engine/campaign/campaign_compatibility.hpp"
@@ -234,15 +235,26 @@ int simulate(const SimulateOptions& options) {
   return print_results(options, *measured);
 }
 
-// Adds `--<key>` (the campaign file's key, e.g. --shear_rate) and its dashed spelling
-// (--shear-rate) for `value`.
+// "--shear_rate,--shear-rate": the option names of a campaign key or alias, with the dashed
+// spelling too; a one-letter alias is a short option (-e).
+std::string option_names(const std::string& name) {
+  if (name.size() == 1) return "-" + name;
+  std::string names = "--" + name;
+  std::string dashed = name;
+  for (char& c : dashed) c = c == '_' ? '-' : c;
+  if (dashed != name) names += ",--" + dashed;
+  return names;
+}
+
+// Adds `--<key>` (the campaign file's key, e.g. --shear_rate), its dashed spelling
+// (--shear-rate) and its short aliases (app/parameter_names.hpp: --mu_p, --rate, -e) for
+// `value`.
 template <class T>
 CLI::Option* add_key(CLI::App& command, const std::string& key, T& value,
                      const std::string& description) {
-  std::string names = "--" + key;
-  std::string dashed = key;
-  for (char& c : dashed) c = c == '_' ? '-' : c;
-  if (dashed != key) names += ",--" + dashed;
+  std::string names = option_names(key);
+  for (const auto& [alias, aliased] : parameter_aliases)
+    if (aliased == key) names += "," + option_names(std::string(alias));
   return command.add_option(names, value, description)->capture_default_str();
 }
 
@@ -258,33 +270,37 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
   kernel::Scene& scene = options->scene;
   kernel::Material& material = scene.material;
   // grid:
-  add_key(*command, "N_x", scene.shape.cells_x,
-          "grid.sizes [N_x, N_y]: columns of the lower half-crystal")
-      ->check(in_range(kernel::parameter::cells_x));
-  add_key(*command, "N_y", scene.shape.rows, "grid.sizes [N_x, N_y]: mobile rows (even)")
-      ->check(in_range(kernel::parameter::rows));
-  add_key(*command, "alpha", scene.shape.alpha,
-          "grid.alpha: overlap of nearest neighbours in units of d")
-      ->check(in_range(kernel::parameter::alpha));
-  add_key(*command, "shear_rate", options->shear.shear_rate, "grid.shear_rate [1/s]")
-      ->check(in_range(kernel::parameter::shear_rate));
-  add_key(*command, "friction", options->shear.friction, "grid.friction: particle friction mu_p")
-      ->check(in_range(kernel::parameter::friction));
-  add_key(*command, "restitution", scene.restitution,
-          "grid.restitution: nominal restitution e of the tsuji damping")
-      ->check(in_range(kernel::parameter::restitution));
+  check_shown(add_key(*command, "N_x", scene.shape.cells_x,
+                      "grid.sizes [N_x, N_y]: columns of the lower half-crystal"),
+              in_range(kernel::parameter::cells_x));
+  check_shown(
+      add_key(*command, "N_y", scene.shape.rows, "grid.sizes [N_x, N_y]: mobile rows (even)"),
+      in_range(kernel::parameter::rows));
+  check_shown(add_key(*command, "alpha", scene.shape.alpha,
+                      "grid.alpha: overlap of nearest neighbours in units of d"),
+              in_range(kernel::parameter::alpha));
+  check_shown(add_key(*command, "shear_rate", options->shear.shear_rate, "grid.shear_rate [1/s]"),
+              in_range(kernel::parameter::shear_rate));
+  check_shown(add_key(*command, "friction", options->shear.friction,
+                      "grid.friction: particle friction mu_p"),
+              in_range(kernel::parameter::friction));
+  check_shown(add_key(*command, "restitution", scene.restitution,
+                      "grid.restitution: nominal restitution e of the tsuji damping"),
+              in_range(kernel::parameter::restitution));
   // material: and time_step:
-  add_key(*command, "density", material.density, "material.density rho [kg/m^3]")
-      ->check(in_range(kernel::parameter::density));
-  add_key(*command, "diameter", material.diameter, "material.diameter d [m]")
-      ->check(in_range(kernel::parameter::diameter));
-  add_key(*command, "youngs_modulus", material.youngs_modulus, "material.youngs_modulus E [Pa]")
-      ->check(in_range(kernel::parameter::youngs_modulus));
-  add_key(*command, "poisson_ratio", material.poisson_ratio, "material.poisson_ratio nu")
-      ->check(in_range(kernel::parameter::poisson_ratio));
-  add_key(*command, "time_step", scene.time_step,
-          "time_step dt [s], at most the stability bound (docs/campaigns.md)")
-      ->check(in_range(kernel::parameter::time_step));
+  check_shown(add_key(*command, "density", material.density, "material.density rho [kg/m^3]"),
+              in_range(kernel::parameter::density));
+  check_shown(add_key(*command, "diameter", material.diameter, "material.diameter d [m]"),
+              in_range(kernel::parameter::diameter));
+  check_shown(add_key(*command, "youngs_modulus", material.youngs_modulus,
+                      "material.youngs_modulus E [Pa]"),
+              in_range(kernel::parameter::youngs_modulus));
+  check_shown(
+      add_key(*command, "poisson_ratio", material.poisson_ratio, "material.poisson_ratio nu"),
+      in_range(kernel::parameter::poisson_ratio));
+  check_shown(add_key(*command, "time_step", scene.time_step,
+                      "time_step dt [s], at most the stability bound (docs/campaigns.md)"),
+              in_range(kernel::parameter::time_step));
   // protocol:
   add_key(*command, "relaxation_steps", options->relaxation_steps,
           "protocol.relaxation_steps: steps of the relaxation (mu_p = 0), >= 1");
@@ -299,15 +315,18 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
           "protocol.snapshot_interval: steps between stored configurations of the shear run "
           "(a multiple of record_interval; `orowan export --snapshot K`); 0: none");
   // What simulate adds to a campaign:
-  command
-      ->add_option("--steady_fraction,--steady-fraction", options->steady_fraction,
-                   "final fraction of the series averaged for the printed mu_b")
-      ->check(CLI::Range(0.01, 1.0))
-      ->capture_default_str();
-  command->add_flag("--allow-unstable-time-step", options->allow_unstable_time_step,
+  check_shown(
+      command
+          ->add_option("--steady_fraction,--steady-fraction,--window", options->steady_fraction,
+                       "final fraction of the series averaged for the printed mu_b (reduce's "
+                       "--window)")
+          ->capture_default_str(),
+      in_closed_interval(0.01, 1.0));
+  command->add_flag("--allow_unstable_time_step,--allow-unstable-time-step",
+                    options->allow_unstable_time_step,
                     "accept a time step above the stability bound (the blow-up detector still "
                     "watches the run)");
-  command->add_flag("--energy-balance", options->energy_balance,
+  command->add_flag("--energy_balance,--energy-balance", options->energy_balance,
                     "measure the energy balance of the shear run (wall work, kinetic and elastic "
                     "energy changes, dissipation; costs extra time) and print it at the end");
   command->add_flag("--profile", options->profile,
@@ -315,7 +334,7 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
                     "energy balance, measure), print the time and share of each at the end and "
                     "keep them in the store's /provenance/runs/seconds_<phase>");
   command
-      ->add_option("--output,-o", options->output,
+      ->add_option("--output,-o,--store", options->output,
                    "the one-run HDF5 store to write (an existing store of the same parameters "
                    "is resumed or read, one of others is refused)")
       ->capture_default_str();

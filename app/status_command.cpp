@@ -28,6 +28,7 @@
 #include "app/campaign_timing.hpp"
 #include "app/commands.hpp"
 #include "app/duration_text.hpp"
+#include "app/job_start.hpp"
 #include "app/json_text.hpp"
 #include "app/run_filter.hpp"
 #include "app/run_groups.hpp"
@@ -93,13 +94,29 @@ std::pair<bool, std::string> campaign_state(const std::string& store_path) {
                              lock_path, holder->pid, holder->host)};
 }
 
+std::optional<std::time_t> job_start(const std::string& store_path) {
+  const std::optional<engine::LockHolder> holder = engine::read_lock_holder(store_path + ".lock");
+  if (!holder) return std::nullopt;
+  return job_start_time(*holder);
+}
+
 // --state done also lists the converged runs (they are done, early).
 bool listed(const StatusOptions& options, const std::string& state) {
   if (options.failed_only && state != "failed") return false;
   if (options.states.empty()) return true;
   for (const std::string& wanted : options.states)
-    if (wanted == state || (wanted == "done" && state == "converged")) return true;
+    if (wanted == state || (wanted == "done" && state == "converged") ||
+        (wanted == "pending" && state == "checkpointed"))
+      return true;
   return false;
+}
+
+// The state of one run in the run list: a pending run that a cleanly stopped job checkpointed
+// is "checkpointed" (it resumes from its step), apart from the crash-left "interrupted" ones.
+std::string listed_state_name(const engine::RunRecord& record, bool campaign_running) {
+  const RunState state = state_of(record);
+  if (state == RunState::pending && record.steps_done > 0) return "checkpointed";
+  return state_name(state, campaign_running);
 }
 
 // The validity verdict of the reduced runs, if `orowan reduce` has written /results/reduced.
@@ -186,7 +203,8 @@ void print_json(const StatusView& view) {
       "\"elapsed_until\": {}, \"elapsed_seconds\": {}, \"runs_per_hour\": {}, "
       "\"particle_steps_per_second\": {}, \"remaining_runs\": {}, "
       "\"remaining_particle_steps\": {}, \"remaining_core_seconds\": {}, \"eta_seconds\": {}, "
-      "\"eta_basis\": {}, \"eta_upper_bound\": {}}},\n",
+      "\"eta_basis\": {}, \"eta_upper_bound\": {}, \"job_start_utc\": {}, "
+      "\"job_core_seconds\": {}}},\n",
       timing.ended_runs, timing.first_start ? json_string(format_utc(*timing.first_start)) : "null",
       timing.last_finish ? json_string(format_utc(*timing.last_finish)) : "null",
       !timing.first_start ? "null" : (timing.until_now ? "\"now\"" : "\"last_finish\""),
@@ -194,9 +212,11 @@ void print_json(const StatusView& view) {
       json_optional(timing.runs_per_hour), json_optional(timing.particle_steps_per_second),
       timing.remaining_runs, json_number(timing.remaining_particle_steps),
       json_number(timing.remaining_core_seconds), json_optional(timing.eta_seconds),
-      json_string(eta_basis_name(timing.basis)), runs.adaptive ? "true" : "false");
+      json_string(eta_basis_name(timing.basis)), runs.adaptive ? "true" : "false",
+      timing.job_start ? json_string(format_utc(*timing.job_start)) : "null",
+      json_number(timing.job_core_seconds));
 
-  const std::vector<std::string> titles = key_titles(view.axes, KeyNames::campaign_file);
+  const std::vector<std::string> titles = key_titles(view.axes);
   fmt::print("  \"group_by\": [");
   for (std::size_t k = 0; k < view.axes.size(); ++k)
     fmt::print("{}{}", k == 0 ? "" : ", ", json_string(view.axes[k]));
@@ -229,7 +249,7 @@ void print_json(const StatusView& view) {
   for (const std::size_t r : view.selected) {
     if (options.summary_only) break;
     const engine::RunRecord& record = runs.records[r];
-    const std::string state = state_name(state_of(record), running);
+    const std::string state = listed_state_name(record, running);
     if (!listed(options, state)) continue;
     const auto verdict = view.verdicts.find(static_cast<std::int64_t>(r));
     fmt::print(
@@ -271,29 +291,38 @@ void print_timing(const StatusView& view) {
       break;
     case EtaBasis::measured:
       fmt::print(
-          "eta       {}{} ({:.3g} particle-steps left in {} runs at the measured "
-          "throughput{})\n",
-          duration_text(*timing.eta_seconds), view.running ? "" : " of computing",
-          timing.remaining_particle_steps, timing.remaining_runs, bound);
+          "eta       {} ({:.3g} cost-model core-hours left in {} runs at the pace this job "
+          "measured since it started at {}{})\n",
+          duration_text(*timing.eta_seconds), timing.remaining_core_seconds / 3600.0,
+          timing.remaining_runs, format_utc(*timing.job_start), bound);
       break;
     case EtaBasis::cost_model:
       fmt::print(
           "eta       {} by the cost model ({:.3g} core-hours left in {} runs over the "
-          "runs in flight; no run has ended yet{})\n",
+          "runs in flight; this job has not measured its pace yet{})\n",
           duration_text(*timing.eta_seconds), timing.remaining_core_seconds / 3600.0,
           timing.remaining_runs, bound);
       break;
     case EtaBasis::unknown:
-      fmt::print(
-          "eta       unknown: no run has ended and no campaign runs; the cost model puts "
-          "the {} runs left at {:.3g} core-hours\n",
-          timing.remaining_runs, timing.remaining_core_seconds / 3600.0);
+      if (timing.cost_model_slowness) {
+        fmt::print(
+            "eta       none: no campaign runs; the {} runs left need {:.3g} core-hours at the "
+            "speed the ended runs measured ({:.3g} by the cost model{})\n",
+            timing.remaining_runs,
+            timing.remaining_core_seconds * *timing.cost_model_slowness / 3600.0,
+            timing.remaining_core_seconds / 3600.0, bound);
+      } else {
+        fmt::print(
+            "eta       unknown: no run has ended and no campaign runs; the cost model puts "
+            "the {} runs left at {:.3g} core-hours\n",
+            timing.remaining_runs, timing.remaining_core_seconds / 3600.0);
+      }
       break;
   }
 }
 
 void print_groups(const StatusView& view) {
-  const std::vector<std::string> titles = key_titles(view.axes, KeyNames::table);
+  const std::vector<std::string> titles = key_titles(view.axes);
   std::vector<std::size_t> widths;
   for (std::size_t k = 0; k < titles.size(); ++k) {
     std::size_t width = std::max<std::size_t>(titles[k].size(), 4);
@@ -335,13 +364,15 @@ void print_groups(const StatusView& view) {
 void print_runs(const StatusView& view) {
   const StoreRuns& runs = view.runs;
   fmt::print(
-      "\n{:>5}  {:16}  {:10}  {:>4} {:>4} {:>5} {:>4} {:>8} {:>7}  {:11}  {:>21} {:>6}  {}\n",
-      "row", "id", "kind", "N_x", "N_y", "alpha", "e", "rate", "mu_p", "status", "steps", "%",
-      view.verdicts.empty() ? "" : "valid");
+      "\n{:>5}  {:16}  {:10}  {:>4} {:>4} {:>5} {:>11} {:>10} {:>8}  {:11}  {:>21} {:>6}  {}\n",
+      "row", "id", "kind", "N_x", "N_y", "alpha", "restitution", "shear_rate", "friction", "status",
+      "steps", "%", view.verdicts.empty() ? "" : "valid");
+  std::size_t listed_runs = 0;
   for (const std::size_t r : view.selected) {
     const engine::RunRecord& record = runs.records[r];
-    const std::string state = state_name(state_of(record), view.running);
+    const std::string state = listed_state_name(record, view.running);
     if (!listed(view.options, state)) continue;
+    ++listed_runs;
     const bool shear = runs.shear(r);
     const double percent =
         record.status == RunStatus::done
@@ -351,7 +382,8 @@ void print_runs(const StatusView& view) {
     const std::string valid_column =
         verdict == view.verdicts.end() ? "" : (verdict->second.valid ? "yes" : "NO");
     fmt::print(
-        "{:>5}  {:16}  {:10}  {:>4} {:>4} {:>5} {:>4} {:>8} {:>7}  {:11}  {:>10}/{:<10} {:>6.1f}  "
+        "{:>5}  {:16}  {:10}  {:>4} {:>4} {:>5} {:>11} {:>10} {:>8}  {:11}  {:>10}/{:<10} {:>6.1f} "
+        " "
         "{}\n",
         r, runs.ids[r], shear ? "shear" : "relaxation", runs.cells_x[r], runs.rows[r],
         runs.alpha[r], runs.restitution[r], shear ? fmt::format("{:g}", runs.shear_rate[r]) : "-",
@@ -367,6 +399,21 @@ void print_runs(const StatusView& view) {
                  record.failure_reason);
     }
   }
+  if (listed_runs == 0) {
+    std::string states;
+    for (const std::string& state : view.options.states)
+      states += (states.empty() ? "" : " or ") + state;
+    fmt::print("       (no {} run{})\n", states.empty() ? "such" : states,
+               view.filters.empty() ? "" : " among the selected ones");
+  }
+}
+
+// How many pending runs a stopped job left checkpointed (they resume from their step).
+std::size_t checkpointed_count(const StatusView& view) {
+  std::size_t count = 0;
+  for (const std::size_t r : view.selected)
+    if (listed_state_name(view.runs.records[r], view.running) == "checkpointed") ++count;
+  return count;
 }
 
 void print_text(const StatusView& view) {
@@ -378,10 +425,16 @@ void print_text(const StatusView& view) {
                                     ? fmt::format("{} total", view.total.runs)
                                     : fmt::format("{} of {} selected by {}", view.total.runs,
                                                   view.runs.size(), filter_text(view.filters));
-  fmt::print("runs      {}: {} done, {} {}, {} pending, {} failed\n", selection,
+  const std::size_t checkpointed = checkpointed_count(view);
+  fmt::print("runs      {}: {} done, {} {}, {} pending{}, {} failed\n", selection,
              view.count(RunState::done) + view.count(RunState::converged),
              view.count(RunState::running), state_name(RunState::running, view.running),
-             view.count(RunState::pending), view.count(RunState::failed));
+             view.count(RunState::pending),
+             checkpointed == 0
+                 ? ""
+                 : fmt::format(" ({} checkpointed by a stopped job: they resume from their step)",
+                               checkpointed),
+             view.count(RunState::failed));
   fmt::print("progress  {} {:.1f}% of {:.3g} particle-steps\n", bar(view.progress()),
              100.0 * view.progress(), view.total.particle_steps);
   print_timing(view);
@@ -421,18 +474,19 @@ int show_status(const StatusOptions& options) {
   std::vector<std::string> axes = parse_group_axes(options.group_by);
   std::vector<RunGroup> groups = group_runs(runs, selected, axes);
   RunGroup total = total_of(groups);
-  const StatusView view{.options = options,
-                        .store = store,
-                        .runs = runs,
-                        .running = running,
-                        .campaign_line = campaign_line,
-                        .filters = std::move(filters),
-                        .selected = std::move(selected),
-                        .axes = std::move(axes),
-                        .groups = std::move(groups),
-                        .total = std::move(total),
-                        .timing = campaign_timing(runs, running, std::time(nullptr)),
-                        .verdicts = read_verdicts(store.file())};
+  const StatusView view{
+      .options = options,
+      .store = store,
+      .runs = runs,
+      .running = running,
+      .campaign_line = campaign_line,
+      .filters = std::move(filters),
+      .selected = std::move(selected),
+      .axes = std::move(axes),
+      .groups = std::move(groups),
+      .total = std::move(total),
+      .timing = campaign_timing(runs, running, job_start(options.store_path), std::time(nullptr)),
+      .verdicts = read_verdicts(store.file())};
   warn_empty_selection(view);
   if (options.json) {
     print_json(view);
@@ -478,9 +532,13 @@ void add_status_command(CLI::App& app, int& exit_code) {
   command->add_flag("--failed", options->failed_only, "list only the failed runs (implies --runs)");
   command
       ->add_option("--state", options->states,
-                   "list only runs in these states (repeatable; implies --runs): pending, "
-                   "running, interrupted, done (includes converged), converged, failed")
-      ->check(CLI::IsMember({"pending", "running", "interrupted", "done", "converged", "failed"}));
+                   "list only runs in these states (repeatable; implies --runs): pending (includes "
+                   "checkpointed), "
+                   "checkpointed (a stopped job saved its progress), running, interrupted (left "
+                   "running by a "
+                   "crash), done (includes converged), converged, failed")
+      ->check(CLI::IsMember(
+          {"pending", "checkpointed", "running", "interrupted", "done", "converged", "failed"}));
   command
       ->add_option(
           "--where", options->where,

@@ -1,10 +1,9 @@
 # The demonstration campaign that the README's main command runs:
 #   mpirun -np 3 orowan run campaigns/demo.yaml      (2 cores; see `orowan plan`)
-# 6 relaxations and 84 shear runs; with the cost model of engine/campaign/cost_model.hpp
-# (8.0e7 particle-steps/s per core frictionless, 3.2e7 with friction) they cost about
-# 13 core-minutes, i.e. about 6.5 minutes on 2 cores (`orowan plan campaigns/demo.yaml
-# --cores 2` prints the current estimate; run one by one with the kernel they took 13.2
-# core-minutes here). Format: docs/campaigns.md.
+# 6 relaxations and 84 shear runs that stop once their mu_b is known (adaptive stopping), so
+# that scripts/demo ends within about 6 minutes on a fresh 2-core machine, build included.
+# `orowan plan campaigns/demo.yaml --cores 2` prints the cost model's estimate (full length: an
+# upper bound; the runs that stop early take a fraction of it). Format: docs/campaigns.md.
 #
 # How the grid keeps the physics of campaigns/paper.yaml at a fraction of its cost:
 # - Sizes (50,20) and (100,20): the paper's (100,40) at half height, 1111 and 2211 particles.
@@ -19,14 +18,13 @@
 #   so the shear rates 0.2 ... 20 /s span v_d / v_s from 0.010-0.027 to 1.0-2.7, the paper's
 #   range from slow glide past the sound barrier. (A smaller N_x would need faster walls to
 #   reach v_d ~ v_s; at alpha 0.09 the (50,20) crystal fails at 20 /s, overlaps pass 0.25 d.)
-# - Passes: one pass of the dislocation takes b / (H shear_rate) = 1 / (18.2 shear_rate) s.
-#   250000 steps of 8.9e-6 s = 2.225 s of shear are 8.1 passes at the slowest rate (0.2 /s)
-#   and 810 at the fastest, so every shear run sees several passes and the steady average
-#   (second half of the series) still holds about four.
+# - Passes: one pass of the dislocation takes b / (H shear_rate) = 1 / (18.2 shear_rate) s, a
+#   strain of 1/18.2 = 0.055. 150000 steps of 8.9e-6 s = 1.34 s of shear are 4.9 passes at the
+#   slowest rate (0.2 /s), whose runs take their full length; a run stops early only past a
+#   strain of 0.5 (9 passes, 4.5 in the averaged second half) with its mu_b known to 3%.
 # - Friction: mu_p = 0 (frictionless glide: almost no resistance at slow rates) and 0.1.
-# - Relaxation: 50000 steps (0.45 s): at e = 0.4 the residual shear stress of both crystals
-#   falls below 1e-6 of sigma_yy within 20000 steps (alpha 0.03 and 0.07 checked), and the
-#   kinetic energy falls by over 10 orders of magnitude from step 5000 to step 50000.
+# - Relaxation: 30000 steps (0.27 s): at e = 0.4 the residual shear stress of both crystals
+#   falls below 1e-6 of sigma_yy within 20000 steps (alpha 0.03 and 0.07 checked).
 
 name: demo
 store: demo.h5                 # created in the working directory
@@ -40,10 +38,15 @@ material:                      # as in campaigns/paper.yaml
 time_step: 8.9e-6              # [s], the paper's (0.36 of the bound at alpha 0.07)
 
 protocol:
-  relaxation_steps: 50000
-  shear_steps: 250000
-  record_interval: 500         # 500 records per shear run, 62 per pass at 0.2 /s
-  checkpoint_interval: 50000   # 5 checkpoints per run (a few seconds of computing apart)
+  relaxation_steps: 30000
+  shear_steps: 150000
+  record_interval: 150         # 1000 records per full-length shear run, 200 per pass at 0.2 /s
+  checkpoint_interval: 30000   # 5 checkpoints per full-length run (seconds of computing apart)
+  adaptive_stop:
+    target_relative_error: 0.03  # stop once error(mu_b) / |mu_b| <= 3%
+    min_strain: 0.5              # never before 9 passes of the dislocation
+    check_interval: 7500         # steps between two checks (50 records)
+    window_fraction: 0.5         # the second half, as scripts/demo reduces (--window 0.5)
 
 grid:
   sizes: [[50, 20], [100, 20]]

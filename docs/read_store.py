@@ -4,15 +4,17 @@
     /usr/bin/python3 docs/read_store.py STORE            # the run table, one line per run
     /usr/bin/python3 docs/read_store.py STORE RUN_ID     # one run: status, series, state
 
-The package reads a store while a campaign writes it (no HDF5 file lock).
+The package reads a store while a campaign writes it (no HDF5 file lock). It is the installed
+one (`pip install python/`), else the repository's python/ folder beside this script.
 """
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
-import orowan  # noqa: E402
-
-STATUS = {0: "pending", 1: "running", 2: "done", 3: "failed"}
+try:
+    import orowan
+except ImportError:
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+    import orowan
 
 
 def main():
@@ -22,18 +24,17 @@ def main():
         runs = store.runs()
         if len(sys.argv) == 2:  # one line per run: row, id, kind, parameters, status
             for row, run in runs.iterrows():
-                kind = "shear" if run["kind"] == 1 else "relaxation"
-                print(f"{row:5d} {run['id']} {kind:10s} N_x={run['N_x']} N_y={run['N_y']} "
-                      f"alpha={run['alpha']:g} e={run['restitution']:g} "
-                      f"rate={run['shear_rate']:g} mu_p={run['friction']:g} "
-                      f"{STATUS[int(run['status'])]}")
+                print(f"{row:5d} {run['id']} {run['kind']:10s} N_x={run['N_x']} N_y={run['N_y']} "
+                      f"alpha={run['alpha']:g} restitution={run['restitution']:g} "
+                      f"shear_rate={run['shear_rate']:g} friction={run['friction']:g} "
+                      f"{run['status']}")
             units = runs.attrs["units"]
-            print(f"units: rate {units.get('shear_rate', '')}, L {units.get('L', '')}, time_step "
+            print(f"units: shear_rate {units.get('shear_rate', '')}, L {units.get('L', '')}, time_step "
                   f"{units.get('time_step', '')}")
             return
         run = runs[runs["id"] == sys.argv[2]].iloc[0]
-        print("status", STATUS[int(run["status"])], "reason", run["failure_reason"] or "-")
-        if run["kind"] == 1:  # a shear run: its records and final state
+        print("status", run["status"], "reason", run["failure_reason"] or "-")
+        if run["kind"] == "shear":  # a shear run: its records and final state
             series = store.series(run["id"])
             last = series.iloc[len(series) * 4 // 5:]  # the final 20% of the records
             units = series.attrs["units"]  # empty for a store written before the labels

@@ -65,4 +65,10 @@ void write_reduction(const std::string& store_path, const Reduction& reduction);
 // The reduced table as CSV (header line of column names, one line per run).
 void write_csv(const std::string& path, const std::vector<ReducedRun>& runs);
 
+// The CSV's units beside it: "<csv without .csv>.units.csv", one row per column of the CSV
+// (column, units with "1" for dimensionless, description), so the table itself stays one header
+// row that every CSV reader takes.
+std::string csv_units_path(const std::string& csv_path);
+void write_csv_units(const std::string& path);
+
 }  // namespace orowan::reduce

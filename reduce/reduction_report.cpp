@@ -30,14 +30,17 @@ void append_table(std::string& text, const Reduction& reduction, std::size_t max
   const auto& runs = reduction.runs;
   text += fmt::format(
       "\nReduced table ({} runs; steady window: final {:g}% of each series; "
-      "'*' = error unreliable, series too short for block averaging)\n",
+      "'*' = error unreliable, series too short for block averaging;\n"
+      " blk = records per block of the block-averaged error of mu_b; 1-d = one dislocation by "
+      "the proxy N(6-Z)a^1.5 <= 0.5)\n",
       runs.size(), 100.0 * reduction.options.settings.window_fraction);
-  text += fmt::format("{:>9} {:>5} {:>7} {:>6} {:>5} {:>9} {:>21} {:>4} {:>9} {:>9} {:>11} {:>4}\n",
-                      "size", "alpha", "rate", "mu_p", "e", "v_d/v_s", "mu_b", "blk", "I", "N(6-Z)",
-                      "N(6-Z)a^1.5", "1-d");
+  text +=
+      fmt::format("{:>9} {:>5} {:>10} {:>8} {:>11} {:>9} {:>21} {:>4} {:>9} {:>9} {:>11} {:>4}\n",
+                  "size", "alpha", "shear_rate", "friction", "restitution", "v_d/v_s", "mu_b",
+                  "blk", "I", "N(6-Z)", "N(6-Z)a^1.5", "1-d");
   append_rows(text, runs, max_rows, [&](const ReducedRun& run) {
     text += fmt::format(
-        "{:>9} {:>5.3f} {:>7.3g} {:>6.0e} {:>5.2f} {:>9.3e} {:>20}{:1} {:>4} {:>9.3e} {:>9.2f} "
+        "{:>9} {:>5.3f} {:>10.3g} {:>8.0e} {:>11.2f} {:>9.3e} {:>20}{:1} {:>4} {:>9.3e} {:>9.2f} "
         "{:>11.3f} {:>4}\n",
         fmt::format("({},{})", run.cells_x, run.rows), run.alpha, run.shear_rate, run.friction,
         run.restitution, run.velocity_ratio, with_error(run.mu_b, run.mu_b_error),
@@ -102,9 +105,9 @@ void append_validity(std::string& text, const Reduction& reduction, std::size_t 
       text += "  ... more in the CSV file (column validity_reason)\n";
       break;
     }
-    text +=
-        fmt::format("  ({},{}) alpha {} rate {:g} mu_p {:g} e {:g}: {}\n", run.cells_x, run.rows,
-                    run.alpha, run.shear_rate, run.friction, run.restitution, run.validity_reason);
+    text += fmt::format("  ({},{}) alpha {} shear_rate {:g} friction {:g} restitution {:g}: {}\n",
+                        run.cells_x, run.rows, run.alpha, run.shear_rate, run.friction,
+                        run.restitution, run.validity_reason);
   }
 }
 
@@ -112,13 +115,14 @@ void append_glide(std::string& text, const Reduction& reduction, std::size_t max
   const auto& runs = reduction.runs;
   text += fmt::format(
       "\nMeasured dislocation against Orowan's relation v_d = L H shear_rate / b "
-      "(v_d_measured: glide of the core relative to the upper half)\n");
-  text += fmt::format("{:>9} {:>5} {:>7} {:>6} {:>5} {:>9} {:>22} {:>5} {:>9} {:>9} {:>6}\n",
-                      "size", "alpha", "rate", "mu_p", "e", "v_d/v_s", "v_d_measured/v_d", "disl",
-                      "passes", "measured", "proxy");
+      "(v_d_measured: glide of the core relative to the upper half; disl: dislocations seen; "
+      "1-d: one dislocation, measured or by the proxy)\n");
+  text += fmt::format("{:>9} {:>5} {:>10} {:>8} {:>11} {:>9} {:>22} {:>5} {:>9} {:>9} {:>6}\n",
+                      "size", "alpha", "shear_rate", "friction", "restitution", "v_d/v_s",
+                      "v_d_measured/v_d", "disl", "passes", "measured", "proxy");
   append_rows(text, runs, max_rows, [&](const ReducedRun& run) {
     text += fmt::format(
-        "{:>9} {:>5.3f} {:>7.3g} {:>6.0e} {:>5.2f} {:>9.3e} {:>22} {:>5g} {:>9.1f} {:>9} {:>6}\n",
+        "{:>9} {:>5.3f} {:>10.3g} {:>8.0e} {:>11.2f} {:>9.3e} {:>22} {:>5g} {:>9.1f} {:>9} {:>6}\n",
         fmt::format("({},{})", run.cells_x, run.rows), run.alpha, run.shear_rate, run.friction,
         run.restitution, run.velocity_ratio,
         fmt::format("{:.4f} +- {:.4f}", run.v_d_measured_over_orowan,

@@ -157,4 +157,27 @@ void write_csv(const std::string& path, const std::vector<ReducedRun>& runs) {
   if (!out) throw std::runtime_error(fmt::format("{}: write failed", path));
 }
 
+std::string csv_units_path(const std::string& csv_path) {
+  const std::string suffix = ".csv";
+  const bool csv = csv_path.size() > suffix.size() &&
+                   csv_path.compare(csv_path.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return (csv ? csv_path.substr(0, csv_path.size() - suffix.size()) : csv_path) + ".units.csv";
+}
+
+void write_csv_units(const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(fmt::format("{}: cannot open for writing", path));
+  const auto quoted = [](std::string text) {
+    std::string escaped;
+    for (const char c : text) escaped += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return '"' + escaped + '"';
+  };
+  out << "column,units,description\n";
+  for (const ReducedColumn& column : reduced_columns()) {
+    out << column.name << ',' << (*column.unit == 0 ? "1" : column.unit) << ','
+        << quoted(column.meaning) << '\n';
+  }
+  if (!out) throw std::runtime_error(fmt::format("{}: write failed", path));
+}
+
 }  // namespace orowan::reduce

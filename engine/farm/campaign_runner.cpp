@@ -99,6 +99,33 @@ void check_build(const std::string& store_path, const std::string& store_commit,
   spdlog::warn("continuing with another build (--allow-other-build): {}", refusal);
 }
 
+// Once every run has ended, nothing resumes: the relaxed states kept for shear runs still to
+// start (relaxed/) and the then empty checkpoint folder go.
+void remove_finished_checkpoints(const std::string& checkpoints) {
+  std::error_code ignored;
+  std::filesystem::remove_all(std::filesystem::path(checkpoints) / "relaxed", ignored);
+  std::filesystem::remove(checkpoints, ignored);  // only if empty
+}
+
+// Which runs continue from a checkpoint, and from which step: a user who stopped a job sees
+// that the work is not lost (the steps are those of the last checkpoint the run table holds).
+void log_resumed_runs(const Store& stored) {
+  const std::vector<std::string> ids = stored.runs().ids();
+  const std::vector<RunRecord> records = stored.runs().records();
+  std::size_t resumed = 0, done = 0;
+  for (std::size_t row = 0; row < records.size(); ++row) {
+    const RunRecord& record = records[row];
+    if (record.status == RunStatus::done || record.status == RunStatus::failed) {
+      ++done;
+    } else if (record.steps_done > 0) {
+      ++resumed;
+      spdlog::info("  run {} (row {}) resumes from step {}", ids[row], row, record.steps_done);
+    }
+  }
+  spdlog::info("{} runs ended before, {} resume from a checkpoint, {} start afresh", done, resumed,
+               records.size() - done - resumed);
+}
+
 // Create, resume or extend; `previous_commit` is set to the commit of the build that wrote an
 // existing store.
 StorePlan decide(const std::string& store_path, const Campaign& campaign,
@@ -113,6 +140,7 @@ StorePlan decide(const std::string& store_path, const Campaign& campaign,
   switch (comparison.relation) {
     case CampaignRelation::same:
       spdlog::info("resuming the campaign '{}' in {}", campaign.name, store_path);
+      log_resumed_runs(stored);
       return StorePlan::resume;
     case CampaignRelation::extension:
       spdlog::info("extending the campaign '{}' in {}: {}", campaign.name, store_path,
@@ -231,6 +259,7 @@ CampaignRunResult run_campaign(const CampaignRunOptions& options, MPI_Comm world
           campaign.name, checkpoints);
     } else {
       spdlog::info("campaign '{}' complete: store {}", campaign.name, store_path);
+      remove_finished_checkpoints(checkpoints);
     }
     lock->release();
   }

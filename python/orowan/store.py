@@ -7,13 +7,14 @@ import h5py  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from orowan.tables import LABELS, labels_of, plain, read_table, text  # noqa: E402
+from orowan.tables import COUNTS, LABELS, labels_of, plain, read_table, text  # noqa: E402
 
 # /campaign attributes (engine/store/campaign_attributes.cpp), by what they describe.
 MATERIAL = ("density", "diameter", "youngs_modulus", "poisson_ratio")
 MATERIAL_UNITS = {"density": "kg/m^3", "diameter": "m", "youngs_modulus": "Pa",
                   "poisson_ratio": "1"}
-SHEAR = 1  # /results/runs/kind of a shear run (0: relaxation)
+SHEAR = "shear"  # /results/runs/kind of a shear run ("relaxation" the other)
+NOT_RECORDED = -1  # a count's value past a run's last record in to_xarray (NaN in the store)
 
 
 def open_store(path):
@@ -96,6 +97,9 @@ class Store:
         group = self.file["results/series"]
         datasets = {name: group[name] for name in self.observables()}
         frame = pd.DataFrame({name: data[shear_row, :length] for name, data in datasets.items()})
+        for name in COUNTS:
+            if name in frame:
+                frame[name] = frame[name].astype(np.int64)
         frame.index.name = "record"
         frame.attrs.update(labels_of(datasets))
         return frame
@@ -111,15 +115,22 @@ class Store:
         variables = {}
         for name in self.observables():
             data = group[name]
-            variables[name] = (("run", "record"), data[()],
-                               {label: text(data.attrs[label]) for label in LABELS
-                                if label in data.attrs})
+            values = data[()]
+            attributes = {label: text(data.attrs[label]) for label in LABELS
+                          if label in data.attrs}
+            if name in COUNTS:
+                values = np.where(np.isnan(values), NOT_RECORDED, values).astype(np.int64)
+                attributes["missing_value"] = NOT_RECORDED
+            variables[name] = (("run", "record"), values, attributes)
         records = group["strain"].shape[1] if "strain" in group else 0
         coordinates = {"run": shear.index.to_numpy(), "record": np.arange(records)}
         for column in shear.columns:
             attributes = {label: runs.attrs[label][column] for label in LABELS
                           if column in runs.attrs.get(label, {})}
-            coordinates[column] = ("run", shear[column].to_numpy(), attributes)
+            values = shear[column]
+            # xarray keeps no categoricals: the words as strings
+            values = values.astype(str) if values.dtype.name == "category" else values
+            coordinates[column] = ("run", values.to_numpy(), attributes)
         attributes = {"campaign_name": text(self.file.attrs.get("campaign_name", b"")),
                       "source": self.path}
         return xr.Dataset(variables, coords=coordinates, attrs=attributes)

@@ -9,6 +9,18 @@ import pandas as pd
 # The attributes store_schema.hpp writes on every dataset, copied into .attrs[<label>][column].
 LABELS = ("units", "long_name", "description")
 
+# Columns stored as small integer codes (store_schema.hpp: the code's meaning is in the
+# dataset's description, e.g. "0 pending, 1 running, 2 done, 3 failed"), read as the words the
+# command line prints: pandas categoricals whose categories are in code order.
+CODES = {
+    "kind": ("relaxation", "shear"),
+    "status": ("pending", "running", "done", "failed"),
+}
+
+# Series columns that count something: stored as float64 (NaN past a run's last record), read
+# as integers.
+COUNTS = ("step", "dislocation_count", "core_size")
+
 
 def text(value):
     """An HDF5 attribute or string element as str (h5py gives bytes for fixed-length strings)."""
@@ -31,6 +43,11 @@ def labels_of(datasets):
                     if label in dataset.attrs} for label in LABELS}
 
 
+def as_words(name, codes):
+    """The integer `codes` of column `name` (one of CODES) as a pandas Categorical of words."""
+    return pd.Categorical.from_codes(np.asarray(codes, dtype=np.int64), categories=CODES[name])
+
+
 def is_scale(dataset):
     return text(dataset.attrs.get("CLASS", b"")) == "DIMENSION_SCALE"
 
@@ -39,7 +56,8 @@ def read_table(group, index_name="run"):
     """The 1-D datasets of `group` as a DataFrame (strings decoded), labels in .attrs."""
     columns = {name: dataset for name, dataset in group.items()
                if dataset.ndim == 1 and not is_scale(dataset)}
-    frame = pd.DataFrame({name: text(dataset[()]) for name, dataset in columns.items()})
+    frame = pd.DataFrame({name: as_words(name, dataset[()]) if name in CODES else
+                          text(dataset[()]) for name, dataset in columns.items()})
     if index_name in group and is_scale(group[index_name]):
         frame.index = pd.Index(group[index_name][()], name=index_name)
     else:  # a store written before the dimension scales: the row number

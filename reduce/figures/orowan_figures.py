@@ -54,7 +54,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import EllipseCollection  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
-from matplotlib.ticker import NullLocator, SymmetricalLogLocator  # noqa: E402
+from matplotlib.ticker import (FuncFormatter, NullFormatter, NullLocator,  # noqa: E402
+                               SymmetricalLogLocator)
 
 FIGURES = (
     "stress_strain",
@@ -359,6 +360,34 @@ def positive(*arrays):
     return keep
 
 
+def compact_number(value):
+    """A tick label as short as it can be: 0.03, 20, 1e-05 (not 3x10^-2)."""
+    return f"{value:g}"
+
+
+def tidy_log_ticks(figure):
+    """Log axes of `figure` label their decades, and 2 and 5 times them only where the axis
+    spans under two decades; all as plain numbers (0.03, not 3x10^-2), so that neighbouring
+    labels never run into each other (matplotlib labels every minor tick of a narrow log axis
+    in scientific notation: "3x10^-2 4x10^-2" ran together). Called once the limits are set."""
+    for ax in figure.axes:
+        for axis, scale in ((ax.xaxis, ax.get_xscale()), (ax.yaxis, ax.get_yscale())):
+            if scale != "log":
+                continue
+            low, high = sorted(axis.get_view_interval())
+            if not (low > 0 and np.isfinite(high)):
+                continue
+            decades = np.log10(high / low)
+            axis.set_major_formatter(FuncFormatter(lambda value, _: compact_number(value)))
+            if decades < 2:
+                def minor(value, _):
+                    mantissa = value / 10.0 ** np.floor(np.log10(value) + 1e-9)
+                    return compact_number(value) if np.isclose(mantissa, (2, 5)).any() else ""
+                axis.set_minor_formatter(FuncFormatter(minor))
+            else:
+                axis.set_minor_formatter(NullFormatter())
+
+
 def log_axes(ax, x=True, y=True):
     if x:
         ax.set_xscale("log")
@@ -443,6 +472,8 @@ def stress_axis(ax, log_allowed, linear_signed):
         ax.axhline(0.0, color="0.5", linestyle=":", linewidth=0.6, zorder=0)
         return "linear (changes sign)"
     positive_values = values[values > 0]
+    if not signed and np.percentile(positive_values, 99) < 10 * np.percentile(positive_values, 1):
+        return ""  # under a decade: a log axis would only crowd its ticks
     ax.set_yscale("log")
     ax.set_ylim(bottom=max(np.percentile(positive_values, 1) / 2, 1e-12))
     if not signed:
@@ -1166,6 +1197,7 @@ def main():
         empty = sum(any(t.get_text().startswith("no data:") for t in ax.texts) for ax in figure.axes)
         if empty:
             print(f"{name}: {empty} panel(s) without data")
+        tidy_log_ticks(figure)
         for extension in formats:
             path = os.path.join(arguments.out, f"{name}.{extension}")
             figure.savefig(path)

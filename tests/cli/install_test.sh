@@ -2,7 +2,8 @@
 # `cmake --install BUILD --prefix P` gives P/bin/orowan (which runs), the figure script in
 # P/share/orowan/ where `orowan reduce` looks for it (bin/../share/orowan), the shipped
 # campaigns in P/share/orowan/campaigns/ (spin-audit/ included) and README.md and docs/ in
-# P/share/doc/orowan/; the installed binary runs and reduces the installed tiny campaign.
+# P/share/doc/orowan/, the Python reader's project in P/share/orowan/python/ and the batch
+# script in P/share/orowan/slurm/; the installed binary runs and reduces the installed tiny campaign.
 # Usage: install_test.sh CMAKE BUILD_DIR
 set -euo pipefail
 CMAKE=$1 BUILD=$2
@@ -17,7 +18,9 @@ fail() {
 rm -f "$PREFIX.log"
 for file in bin/orowan share/orowan/orowan_figures.py share/orowan/campaigns/tiny.yaml \
   share/orowan/campaigns/paper.yaml share/orowan/campaigns/spin-audit/study.yaml \
-  share/doc/orowan/README.md share/doc/orowan/docs/campaigns.md share/doc/orowan/docs/store.md; do
+  share/doc/orowan/README.md share/doc/orowan/docs/campaigns.md share/doc/orowan/docs/store.md \
+  share/orowan/python/pyproject.toml share/orowan/python/orowan/store.py \
+  share/orowan/slurm/campaign.sbatch; do
   [[ -f $PREFIX/$file ]] || fail "$file is not installed"
 done
 [[ -x $PREFIX/bin/orowan ]] || fail "bin/orowan is not executable"

@@ -60,8 +60,9 @@ grep -q "^eta       none: every run has ended" default.txt || fail "finished sto
 # The table's counts against h5py, in text (the total row) and JSON (every group).
 "$OROWAN" status part.h5 >part.txt 2>>err.txt || fail "status (partly done)"
 cat part.txt
-grep -qE "^eta       [0-9.]+ (s|min|h|days) of computing \(.* at the measured throughput\)" \
-  part.txt || fail "no ETA from the measured throughput"
+# No job runs on it: no ETA (the time to the next job is nobody's guess), the core-hours left.
+grep -qE "^eta       none: no campaign runs; the 16 runs left need [0-9.e+-]+ core-hours at the speed the ended runs measured" \
+  part.txt || fail "no core-hours left at the measured speed"
 for store in grid part; do
   "$OROWAN" status $store.h5 --json >$store.json 2>>err.txt || fail "status --json $store"
 done
@@ -88,9 +89,8 @@ for store, report in ((sys.argv[1], sys.argv[2]), (sys.argv[3], sys.argv[4])):
     if finished == len(state):
         assert timing["eta_seconds"] is None and timing["eta_basis"] == "every run has ended"
     else:
-        eta = timing["eta_seconds"]
-        assert eta is not None and math.isfinite(eta) and eta > 0, timing
-        assert timing["eta_basis"] == "measured throughput", timing
+        assert timing["eta_seconds"] is None and timing["eta_basis"] == "unknown", timing
+        assert timing["job_start_utc"] is None, timing
         assert timing["remaining_runs"] == len(state) - finished, timing
 print("group counts and timing agree with h5py")
 PY
@@ -155,6 +155,9 @@ check_filter "(r['kind'] == 1) & np.isin(r['friction'], [0, 1e-4])" --where fric
 check_filter "r['kind'] == 0" --where kind=relaxation
 check_filter "(r['N_x'] == 20) & (r['restitution'] == 0.6) & (r['kind'] == 1) & (r['shear_rate'] == 5)" \
   --where N_x=20 --where restitution=0.6 --where shear_rate=5
+# The short names of the papers are aliases of the campaign file's keys.
+check_filter "(r['kind'] == 1) & (r['friction'] == 0.1) & (r['shear_rate'] == 5) & (r['restitution'] == 0.6)" \
+  --where mu_p=0.1 --where rate=5 --where e=0.6
 check_filter "np.zeros(len(r['kind']), bool)" --where alpha=0.07
 grep -q "alpha=0.07 selects no run; the store's alpha: 0.05" err.txt || fail "no empty-filter warning"
 
@@ -175,4 +178,10 @@ bad "--by: size,colour: unknown axis 'colour'" --by size,colour
 ! grep -q "^runs by" summary.txt || fail "--summary printed the group table"
 "$OROWAN" status grid.h5 --by friction >friction.txt 2>>err.txt || fail "--by friction"
 grep -q "^runs by friction (4 groups):" friction.txt || { cat friction.txt; fail "--by friction"; }
+# Tables head their columns with the campaign file's keys, whatever name --by was given.
+"$OROWAN" status grid.h5 --by rate,mu_p --runs >alias.txt 2>>err.txt || fail "--by rate,mu_p"
+grep -q "^runs by shear_rate,friction (" alias.txt || { cat alias.txt; fail "--by aliases"; }
+grep -qE "^shear_rate +friction +runs" alias.txt || { cat alias.txt; fail "group table titles"; }
+grep -qE "^ +row +id +kind +N_x +N_y +alpha +restitution +shear_rate +friction +status" alias.txt ||
+  { cat alias.txt; fail "run list titles"; }
 echo "PASS"

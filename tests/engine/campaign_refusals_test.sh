@@ -44,8 +44,9 @@ grep -q "holds another campaign.*density" foreign.log || { cat foreign.log; fail
 store_check busy.h5 counts done=10 failed=0  # untouched
 
 # Extension: 4 new shear runs (a new shear rate) added to the complete store, whose relaxed
-# state files have been deleted: both relaxations run again (same results), then the 4 new runs.
-rm -r busy.h5.checkpoints/relaxed
+# state files the completed campaign removed: both relaxations run again (same results), then
+# the 4 new runs.
+[[ ! -e busy.h5.checkpoints ]] || fail "checkpoints (relaxed states) kept after the campaign completed"
 expect_exit 0 extend.log run_ranks 3 "$CAMPAIGNS/engine_small_extended.yaml" --store busy.h5
 grep -q "extending the campaign" extend.log || { cat extend.log; fail "not extended"; }
 grep -q "relaxed state .* is missing: running it again" extend.log || fail "relaxed states"

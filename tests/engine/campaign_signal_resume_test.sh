@@ -43,6 +43,17 @@ interrupt() {  # ranks, signal, target (job | ranks), runs done before the signa
   [[ $(count_runs "$store" running) == 0 ]] || fail "runs left 'running' after a clean stop"
   compgen -G "$store.checkpoints/*.h5" >/dev/null || [[ $done_after == 5 ]] ||
     fail "no checkpoint of the interrupted runs"
+  # status names what the stop left: checkpointed runs (not "pending"), no interrupted one
+  "$OROWAN" status "$store" --state interrupted >interrupted.txt 2>/dev/null ||
+    fail "status --state interrupted"
+  grep -q "(no interrupted run)" interrupted.txt || { cat interrupted.txt; fail "no 'no interrupted run'"; }
+  if [[ $(count_runs "$store" pending) -gt 0 ]] && compgen -G "$store.checkpoints/*.h5" >/dev/null; then
+    "$OROWAN" status "$store" --state checkpointed >checkpointed.txt 2>/dev/null || fail "--state checkpointed"
+    grep -qE "^ +[0-9]+  [0-9a-f]{16} .* checkpointed +[1-9][0-9]*/" checkpointed.txt ||
+      { cat checkpointed.txt; fail "no checkpointed run listed with its step"; }
+    "$OROWAN" status "$store" --summary | grep -qE "pending \([1-9][0-9]* checkpointed by a stopped job" ||
+      fail "the summary does not count the checkpointed runs"
+  fi
   echo "SIG$signal to $target of $ranks rank(s): exit $code, $done_after runs done, checkpoints kept"
 }
 
@@ -59,8 +70,11 @@ interrupt 1 TERM job 1
 interrupt 1 INT job 1
 for store in signalled.h5 serial.h5; do
   run_ranks 2 "$campaign" --store "$store" >resume.log 2>&1 || { cat resume.log; fail "resume"; }
+  grep -qE "runs ended before, [0-9]+ resume from a checkpoint" resume.log ||
+    { cat resume.log; fail "the resume does not say which runs resume"; }
   store_check "$store" counts done=5 failed=0 pending=0 running=0
   store_check "$store" complete-series
   compare_results reference.h5 "$store"
+  [[ ! -e $store.checkpoints ]] || fail "checkpoints kept after the campaign completed"
 done
 echo "PASS"

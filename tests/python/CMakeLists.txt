@@ -41,3 +41,10 @@ foreach(test store_labels reader export)
   set_tests_properties(python_${test} PROPERTIES LABELS "python;reduce" TIMEOUT 300
                        FIXTURES_REQUIRED python_tiny_store)
 endforeach()
+
+# The reader installed with pip into a venv (tests/python/test_install.sh), about 10 s.
+add_test(NAME python_install
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${PROJECT_SOURCE_DIR}/python
+                 ${python_store} ${CMAKE_CURRENT_BINARY_DIR}/install_venv)
+set_tests_properties(python_install PROPERTIES LABELS "python" TIMEOUT 120
+                     FIXTURES_REQUIRED python_tiny_store)

@@ -34,10 +34,21 @@ class Reader(unittest.TestCase):
         self.assertEqual(runs.index.name, "run")
         np.testing.assert_array_equal(runs["alpha"].to_numpy(), self.file["results/runs/alpha"][()])
         self.assertEqual(runs["id"].iloc[3], self.file["results/runs/id"][3].decode())
-        self.assertTrue((runs["status"] == 2).all())
+        self.assertTrue((runs["status"] == "done").all())
+        self.assertEqual(list(runs["kind"]), ["relaxation"] * RELAXATIONS + ["shear"] * SHEAR_RUNS)
+        self.assertEqual(runs["kind"].dtype.name, "category")
+        self.assertEqual(list(runs["status"].cat.categories), ["pending", "running", "done", "failed"])
         self.assertEqual(runs.attrs["units"]["shear_rate"], "1/s")
         self.assertEqual(runs.attrs["units"]["L"], "m")
         self.assertIn("long_name", runs.attrs)
+
+    def test_words_are_those_of_the_schema(self):
+        # the reader's words must be the meanings the store writes beside each code
+        from orowan.tables import CODES
+        for name, words in CODES.items():
+            description = self.file[f"results/runs/{name}"].attrs["description"].decode()
+            self.assertEqual(description, ", ".join(f"{code} {word}" for code, word in
+                                                    enumerate(words)))
 
     def test_series_of_one_run(self):
         runs = self.store.runs()
@@ -49,6 +60,10 @@ class Reader(unittest.TestCase):
         np.testing.assert_array_equal(series["sigma_xy"].to_numpy(),
                                       self.file["results/series/sigma_xy"][3, :length])
         self.assertEqual(series.attrs["units"]["sigma_xy"], "Pa")
+        self.assertEqual(series["step"].dtype, np.int64)
+        self.assertEqual(series["dislocation_count"].dtype, np.int64)
+        np.testing.assert_array_equal(series["step"].to_numpy(),
+                                      self.file["results/series/step"][3, :length])
         self.assertEqual(len(self.store.series(row)), length)  # by row number too
         with self.assertRaises(ValueError):
             self.store.series(0)  # a relaxation has no series
@@ -61,6 +76,19 @@ class Reader(unittest.TestCase):
         np.testing.assert_array_equal(reduced["mu_b"].to_numpy(),
                                       self.file["results/reduced/mu_b"][()])
         self.assertEqual(reduced.attrs["units"]["sigma_yy"], "Pa")
+
+    def test_csv_units_beside_the_table(self):
+        # make_tiny_store.sh reduced with --csv tiny.csv: the units are in tiny.units.csv
+        import csv
+        folder = os.path.dirname(STORE)
+        with open(os.path.join(folder, "tiny.csv")) as table:
+            header = next(csv.reader(table))
+        with open(os.path.join(folder, "tiny.units.csv")) as sidecar:
+            units = {row["column"]: row["units"] for row in csv.DictReader(sidecar)}
+        self.assertEqual(list(units), header)
+        self.assertEqual(units["shear_rate"], "1/s")
+        self.assertEqual(units["sigma_yy"], "Pa")
+        self.assertEqual(units["friction"], "1")
 
     def test_state(self):
         runs = self.store.runs()
@@ -98,6 +126,10 @@ class Reader(unittest.TestCase):
                                       self.file["results/series/strain"][()])
         self.assertEqual(data["sigma_yy"].attrs["units"], "Pa")
         self.assertEqual(data["shear_rate"].attrs["units"], "1/s")
+        self.assertEqual(data["step"].dtype, np.int64)
+        self.assertEqual(data["dislocation_count"].dtype, np.int64)
+        self.assertEqual(int(data["step"][0, -1]), int(self.file["results/series/step"][0, -1]))
+        self.assertTrue((data["kind"] == "shear").all())
         one = data.sel(run=RELAXATIONS + 2)
         self.assertEqual(str(one["id"].item()), self.file["results/runs/id"][RELAXATIONS + 2].decode())
 

@@ -118,7 +118,7 @@ class Snapshots(unittest.TestCase):
             self.assertEqual(data["x"].attrs["units"], "m")
         with orowan.open_store(STORE_WITHOUT) as store:
             self.assertFalse(store.has_snapshots)
-            shear_id = store.runs().query("kind == 1").id.iloc[0]
+            shear_id = store.runs().query("kind == 'shear'").id.iloc[0]
             self.assertIsNone(store.snapshots(shear_id))
             self.assertEqual(store.snapshot_count(shear_id), 0)
 
