@@ -36,6 +36,7 @@ grep -q "table.csv: not an orowan store (not HDF5)" run_yaml.log || { cat run_ya
 # A damaged store: its HDF5 signature survives, the rest does not; its checkpoints lie beside it.
 run_ranks 1 "$CAMPAIGNS/engine_small.yaml" --store damaged.h5 >damaged_run.log 2>&1 ||
   { cat damaged_run.log; fail "campaign for the damaged store"; }
+mkdir -p damaged.h5.checkpoints  # a complete campaign removes them; an unfinished one keeps them
 "$PYTHON" -c '
 import os
 size = os.path.getsize("damaged.h5")

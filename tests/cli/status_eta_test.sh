@@ -11,8 +11,9 @@ CAMPAIGN="$(cd "$(dirname "$0")" && pwd)/campaigns/eta.yaml"
 
 launched=$(date +%s)
 start_ranks 2 "$CAMPAIGN" --store eta.h5 2>run.log
+job_process_start=$(start_time "$JOB_PID")
 reading=""
-while still_running "$JOB_PID"; do
+while still_running "$JOB_PID" "$job_process_start"; do
   sleep 1
   [[ -n $reading ]] && continue
   [[ -f eta.h5.lock ]] || continue

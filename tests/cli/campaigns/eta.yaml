@@ -1,4 +1,4 @@
-# tests/cli/status_eta_test.sh: a campaign of some 20-40 s on one worker, frictional and
+# tests/cli/status_eta_test.sh: a campaign of some 15-40 s on one worker, frictional and
 # frictionless runs (the cost model weighs them 2.5 : 1), checkpointed often enough that
 # `orowan status` sees progress every second or two.
 name: eta
@@ -14,9 +14,9 @@ time_step: 8.9e-6
 
 protocol:
   relaxation_steps: 10000
-  shear_steps: 200000
+  shear_steps: 120000
   record_interval: 1000
-  checkpoint_interval: 20000
+  checkpoint_interval: 12000
 
 grid:
   sizes: [[40, 16]]            # 729 particles with the walls
