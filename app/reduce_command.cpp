@@ -102,12 +102,11 @@ int reduce(const ReduceArguments& arguments) {
     return bad_input;
   }
   if (reduction.runs.empty()) {
-    // Empty tables and figures would look like a reduction that went wrong.
+    // Said up front: an empty table and "no data" figures look like a reduction gone wrong.
     spdlog::warn(
-        "{}: no shear run has finished yet, so there is nothing to reduce and no table or "
-        "figure is written (`orowan status {}` shows where the campaign stands)",
+        "{}: no shear run has finished, so the table is empty and the figures say \"no data\" "
+        "(`orowan status {}` shows where the campaign stands)",
         arguments.store, arguments.store);
-    return done;
   }
   std::cout << reduce::format_report(reduction) << std::flush;
 

@@ -1,7 +1,7 @@
 // The shipped campaigns keep the properties required of them and their comments state:
-// paper.yaml is tested in run_plan_test.cpp; here demo.yaml (the README's main command: under
-// 10 minutes on 2 cores, v_d / v_s from ~0.01 to ~1, several dislocation passes per shear
-// run, mu_p = 0 and one friction value) and tiny.yaml (the tests' campaign: under a minute on
+// paper.yaml is tested in run_plan_test.cpp; here demo.yaml (the README's main command: its
+// campaign within scripts/demo's budget on 2 cores, v_d / v_s from ~0.01 to ~1, several
+// dislocation passes per shear run, mu_p = 0 and one friction value) and tiny.yaml (the tests' campaign: under a minute on
 // 2 cores, relaxations and shear runs with and without friction, checkpoints inside runs).
 // Durations are the cost model's (engine/campaign/cost_model.hpp), not timings.
 
@@ -25,10 +25,13 @@ Campaign shipped(const char* name) {
 // With 2 cores, `mpirun -np 3`: 2 workers.
 constexpr int demo_workers = 2;
 
-TEST(ShippedCampaigns, DemoFinishesWithinTenMinutesOnTwoCores) {
+// scripts/demo's budget on a fresh 2-core machine is 6 minutes: apt ~1 min and the orowan
+// target's build ~3 min leave ~2 min for the campaign and its reduction. The upper bound
+// (every run at full length) stays under 3 minutes; adaptive stopping takes it below 2.
+TEST(ShippedCampaigns, DemoFitsScriptsDemoBudgetOnTwoCores) {
   const RunPlan plan = plan_runs(shipped("demo.yaml"));
   const ScheduleEstimate estimate = estimate_schedule(plan, demo_workers);
-  EXPECT_LT(estimate.makespan, 600.0);
+  EXPECT_LT(estimate.makespan, 180.0);
   // ... and is not trivially short: it is meant to use most of that budget on physics.
   EXPECT_GT(estimate.makespan, 60.0);
 }
@@ -36,7 +39,8 @@ TEST(ShippedCampaigns, DemoFinishesWithinTenMinutesOnTwoCores) {
 TEST(ShippedCampaigns, DemoSpansTheDislocationSpeedRange) {
   const Campaign demo = shipped("demo.yaml");
   const RunPlan plan = plan_runs(demo);
-  // For every alpha, the ratio v_d / v_s reaches from about 0.01 to about 1 or beyond.
+  // For every alpha, the ratio v_d / v_s reaches from slow glide, about 0.01 (0.013 - 0.017 at
+  // the slowest rate), to about 1 or beyond, over two decades.
   for (const double alpha : demo.grids[0].alpha) {
     double slowest = 1e300, fastest = 0.0;
     for (std::size_t i = plan.relaxation_count; i < plan.runs.size(); ++i) {
@@ -49,8 +53,9 @@ TEST(ShippedCampaigns, DemoSpansTheDislocationSpeedRange) {
       slowest = std::min(slowest, ratio);
       fastest = std::max(fastest, ratio);
     }
-    EXPECT_LE(slowest, 0.015) << alpha;
+    EXPECT_LE(slowest, 0.02) << alpha;
     EXPECT_GE(fastest, 0.9) << alpha;
+    EXPECT_GE(fastest / slowest, 50.0) << alpha;
   }
 }
 

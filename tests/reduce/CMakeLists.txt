@@ -45,9 +45,9 @@ set_tests_properties(reduce_figures_command PROPERTIES LABELS reduce
 set_tests_properties(reduce_figures_exist PROPERTIES LABELS reduce
                      FIXTURES_REQUIRED reduce_figure_files)
 
-# The same with every shear run failed: the table is empty, and every figure but the
-# configuration (drawn from a relaxed state) says "no data" in its panels instead of drawing
-# empty frames.
+# The same with every shear run failed: reduce says so, the table is empty, and every figure
+# but the configuration (drawn from a relaxed state) says "no data" in its panels instead of
+# drawing empty frames.
 set(empty_store ${CMAKE_CURRENT_BINARY_DIR}/synthetic_all_failed.h5)
 set(empty_directory ${CMAKE_CURRENT_BINARY_DIR}/synthetic_all_failed_figures)
 add_test(NAME reduce_empty_figures_store
@@ -66,9 +66,9 @@ set_tests_properties(reduce_empty_figures_exist PROPERTIES LABELS reduce
                      FIXTURES_REQUIRED reduce_empty_files)
 set_tests_properties(reduce_empty_figures_command PROPERTIES LABELS reduce
   FIXTURES_REQUIRED reduce_empty_store FIXTURES_SETUP reduce_empty_files
-  PASS_REGULAR_EXPRESSION "friction_and_damping: 3 panel\\(s\\) without data.*empirical_fit: 2 panel\\(s\\) without data")
+  PASS_REGULAR_EXPRESSION "no shear run has finished, so the table is empty.*friction_and_damping: 3 panel\\(s\\) without data.*empirical_fit: 2 panel\\(s\\) without data")
 
-# The demo campaign (campaigns/demo.yaml, ~13 core-minutes) run into the build directory, or the
+# The demo campaign (campaigns/demo.yaml, ~3 core-minutes) run into the build directory, or the
 # store of scripts/demo when CMake is given one (-DOROWAN_REDUCE_DEMO_STORE=out/demo.h5); then
 # reduced on a copy (as scripts/demo does: the second half of each series), every figure present.
 set(OROWAN_REDUCE_DEMO_STORE "" CACHE FILEPATH "demo store whose reduction and figures CTest checks")
