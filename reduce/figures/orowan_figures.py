@@ -291,6 +291,7 @@ def clear_legend(ax, handles, preferred, avoid=(), outside=(1.02, 1.0), outside_
     LEGEND_LOCATIONS that covers nothing, and outside the axes (upper left corner at `outside`,
     axes coordinates; outside_columns columns) when every location inside covers something."""
     renderer = ax.figure.canvas.get_renderer()
+    ax.get_xlim(), ax.get_ylim()  # autoscale now: texts placed in data coordinates move with it
     markers, strokes = [], []
     radius = 0.0  # the largest marker's half size in pixels: a marker's edge counts too
     for line in ax.get_lines():
@@ -369,7 +370,8 @@ def tidy_log_ticks(figure):
     """Log axes of `figure` label their decades, and 2 and 5 times them only where the axis
     spans under two decades; all as plain numbers (0.03, not 3x10^-2), so that neighbouring
     labels never run into each other (matplotlib labels every minor tick of a narrow log axis
-    in scientific notation: "3x10^-2 4x10^-2" ran together). Called once the limits are set."""
+    in scientific notation: "3x10^-2 4x10^-2" ran together; log_axes keeps an axis whose data
+    span under a decade linear). Called once the limits are set."""
     for ax in figure.axes:
         for axis, scale in ((ax.xaxis, ax.get_xscale()), (ax.yaxis, ax.get_yscale())):
             if scale != "log":
@@ -389,10 +391,13 @@ def tidy_log_ticks(figure):
 
 
 def log_axes(ax, x=True, y=True):
-    if x:
-        ax.set_xscale("log")
-    if y:
-        ax.set_yscale("log")
+    """Log scales, called once the data are drawn, except on an axis whose data span under a
+    decade: a log axis would show one tick label there or none (N(6-Z) from 18 to 22: only
+    "20"), so it stays linear."""
+    for wanted, (low, high), set_scale in ((x, ax.dataLim.intervalx, ax.set_xscale),
+                                           (y, ax.dataLim.intervaly, ax.set_yscale)):
+        if wanted and not (0 < low and np.isfinite(high) and high < 10 * low):
+            set_scale("log")
 
 
 # --------------------------------------------------------------------------------------------
@@ -670,7 +675,8 @@ def plateau_fit(store, reference):
 def zero_friction_axis(ax, friction):
     """A symlog x axis on which mu_p = 0 sits at its true place: linear from 0 up to a decade
     below the smallest nonzero mu_p, logarithmic above; major ticks at 0 and at the decades from
-    the threshold on (none inside the linear part to overprint the 0). Returns the threshold."""
+    the threshold on (none inside the linear part to overprint the 0), labelled as plain
+    numbers. Returns the threshold."""
     nonzero = friction[friction > 0]
     if not nonzero.size:  # only mu_p = 0: a linear axis centred on it
         ax.set_xlim(-1e-3, 1e-3)
@@ -681,6 +687,8 @@ def zero_friction_axis(ax, friction):
     ax.set_xscale("symlog", linthresh=linthresh, linscale=0.5)
     top = int(np.ceil(np.log10(np.max(nonzero))))
     ax.set_xticks([0.0] + [10.0**k for k in range(int(round(np.log10(linthresh))), top + 1)])
+    # plain numbers, as tidy_log_ticks labels the log axes (0, 0.01, 0.1; not 10^-2)
+    ax.xaxis.set_major_formatter(FuncFormatter(lambda value, _: compact_number(value)))
     ax.xaxis.set_minor_locator(SymmetricalLogLocator(linthresh=linthresh, base=10,
                                                      subs=np.arange(2, 10)))
     ax.set_xlim(-0.3 * linthresh, 10.0**top * 1.2)
