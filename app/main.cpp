@@ -11,6 +11,7 @@
 #include "app/logging.hpp"
 #include "kernel/kernel_path.hpp"
 #include "hdf5/error.hpp"
+#include "app/option_suggestion.hpp"
 #include "support/build_info.hpp"
 
 int main(int argc, char** argv) {
@@ -59,6 +60,10 @@ int main(int argc, char** argv) {
   orowan::app::add_claims_command(app, exit_code);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::ExtrasError& error) {
+    app.exit(error);
+    orowan::app::suggest_options(app);
+    return orowan::app::bad_input;
   } catch (const CLI::ParseError& error) {
     return app.exit(error) == 0 ? 0 : orowan::app::bad_input;
   } catch (const std::exception& error) {
