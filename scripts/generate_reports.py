@@ -101,12 +101,14 @@ class Generators:
                          + ", ".join(missing) + ".")
         return "\n".join(lines) + "\n"
 
+    def claims_block(self, claims_file, tables):
+        """`orowan claims` on the committed tables: the command, then its verdict table."""
+        arguments = [f"{label}={os.path.join('bench/results', rel)}" for label, rel in present(tables)]
+        out = run([self.orowan, "claims", claims_file, *arguments]).stdout
+        return f"`orowan claims {claims_file} {' '.join(arguments)}`:\n\n{out}"
+
     def claims(self):
-        arguments = [f"{label}={os.path.join('bench/results', rel)}"
-                     for label, rel in present(CLAIM_TABLES)]
-        out = run([self.orowan, "claims", "campaigns/paper.claims.yaml", *arguments]).stdout
-        command = "orowan claims campaigns/paper.claims.yaml " + " ".join(arguments)
-        return f"`{command}`:\n\n{out}"
+        return self.claims_block("campaigns/paper.claims.yaml", CLAIM_TABLES)
 
     def plan_line(self, campaign):
         out = run([self.orowan, "plan", campaign]).stdout
@@ -293,11 +295,7 @@ class Generators:
         return "\n".join(lines) + "\n"
 
     def audit_claims(self):
-        arguments = [f"{label}={os.path.join('bench/results', rel)}"
-                     for label, rel in present(AUDIT_TABLES)]
-        out = run([self.orowan, "claims", "campaigns/spin-audit/audit.claims.yaml", *arguments]).stdout
-        command = "orowan claims campaigns/spin-audit/audit.claims.yaml " + " ".join(arguments)
-        return f"`{command}`:\n\n{out}"
+        return self.claims_block("campaigns/spin-audit/audit.claims.yaml", AUDIT_TABLES)
 
     def affected(self):
         out = run([self.orowan, "plan", "campaigns/paper.yaml"])

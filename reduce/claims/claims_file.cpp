@@ -109,17 +109,9 @@ class Reader {
   std::string path_;
 };
 
-// Any other key of a selection filters on the column of that name (alpha, shear_rate, friction,
-// restitution, N_x, N_y, window, time_step, v_d_over_v_s, ...); a column no table has is an
-// error when the claim is evaluated.
-bool is_column_name(const std::string& name) {
-  if (name.empty() || !(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_'))
-    return false;
-  for (const char c : name)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
-  return true;
-}
-
+// Any other key of a selection that is an identifier filters on the column of that name
+// (alpha, shear_rate, friction, restitution, N_x, N_y, window, time_step, v_d_over_v_s, ...); a
+// column no table has is an error when the claim is evaluated.
 Selection read_selection(const Reader& reader, const YAML::Node& node, const std::string& key) {
   Selection selection;
   if (!node) return selection;
@@ -149,7 +141,7 @@ Selection read_selection(const Reader& reader, const YAML::Node& node, const std
         selection.sizes.push_back({reader.whole(value[i][0], element + ".N_x"),
                                    reader.whole(value[i][1], element + ".N_y")});
       }
-    } else if (is_column_name(name)) {
+    } else if (is_identifier(name)) {
       ColumnFilter filter{name, {}, {}, {}};
       if (value.IsMap()) {
         reader.keys(value, at, {"min", "max"});

@@ -22,15 +22,15 @@ bool parse_number(const std::string& text, double& value) {
   return error == std::errc() && end == text.data() + text.size();
 }
 
-bool is_name(const std::string& text) {
+}  // namespace
+
+bool is_identifier(const std::string& text) {
   if (text.empty() || !(std::isalpha(static_cast<unsigned char>(text[0])) || text[0] == '_'))
     return false;
   for (const char c : text)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
   return true;
 }
-
-}  // namespace
 
 Expression Expression::parse(const std::string& text) {
   Expression expression;
@@ -50,7 +50,7 @@ Expression Expression::parse(const std::string& text) {
       throw std::invalid_argument(
           fmt::format("'{}': in '{}', a power needs a number after '^'", expression.text_, part));
     factor.power *= sign;
-    if (is_name(base)) {
+    if (is_identifier(base)) {
       factor.column = base;
     } else if (!parse_number(base, factor.constant)) {
       throw std::invalid_argument(fmt::format(

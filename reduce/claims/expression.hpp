@@ -15,6 +15,9 @@
 
 namespace orowan::reduce::claims {
 
+// A column name: a letter or '_', then letters, digits or '_'.
+bool is_identifier(const std::string& text);
+
 class Expression {
  public:
   Expression() = default;  // empty: a claim that does not use this variable
