@@ -75,24 +75,21 @@ Verdict against_bounds(const Expectation& study, const Measurement& m) {
   if (k > 0 && !m.interval) allowance += fmt::format("{:g} errors", k);
   if (r > 0) allowance += fmt::format("{}{:g}%", allowance.empty() ? "" : " and ", 100 * r);
   const std::string with = allowance.empty() ? "" : " (allowing " + allowance + ")";
-  if (has_low && low < allowed_low) {
-    Verdict result =
-        verdict(VerdictKind::differs,
-                fmt::format("{} is below {:g}{} by {:.3g}%", format_value(low), bound_low, with,
-                            100 * (bound_low - low) / std::abs(bound_low)));
-    result.deviation_percent = 100 * (low - bound_low) / std::abs(bound_low);
-    if (error > 0 && !m.interval) result.deviation_errors = (low - bound_low) / error;
+  // How far outside: in percent of the bound, or as a difference when the bound is 0.
+  const auto outside = [&](double measured, double bound, const char* side) {
+    Verdict result;
+    result.kind = VerdictKind::differs;
+    const std::string by =
+        bound != 0 ? fmt::format("{:.3g}%", 100 * std::abs(measured - bound) / std::abs(bound))
+                   : format_value(std::abs(measured - bound));
+    result.reason =
+        fmt::format("{} is {} {:g}{} by {}", format_value(measured), side, bound, with, by);
+    if (bound != 0) result.deviation_percent = 100 * (measured - bound) / std::abs(bound);
+    if (error > 0 && !m.interval) result.deviation_errors = (measured - bound) / error;
     return result;
-  }
-  if (has_high && high > allowed_high) {
-    Verdict result =
-        verdict(VerdictKind::differs,
-                fmt::format("{} is above {:g}{} by {:.3g}%", format_value(high), bound_high, with,
-                            100 * (high - bound_high) / std::abs(bound_high)));
-    result.deviation_percent = 100 * (high - bound_high) / std::abs(bound_high);
-    if (error > 0 && !m.interval) result.deviation_errors = (high - bound_high) / error;
-    return result;
-  }
+  };
+  if (has_low && low < allowed_low) return outside(low, bound_low, "below");
+  if (has_high && high > allowed_high) return outside(high, bound_high, "above");
   return verdict(VerdictKind::holds, fmt::format("inside {}{}", study.text, with));
 }
 
