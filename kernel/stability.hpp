@@ -46,8 +46,8 @@ inline double max_stable_time_step(const Material& material, double alpha) {
 // Beyond it, stick contacts are unstable: the Coulomb cap bounds the growth, so a run does not
 // blow up, but the spins ring at the time step and friction acts as if the contacts slipped:
 // mu_b is biased, by an amount and even in a direction that depend on the cell (mu_p, alpha
-// and the shear rate: measured in docs/time-step-audit.md). The damping grows as e falls and with alpha, so the
-// bound is lowest at e 0.2, alpha 0.09: 7.5e-6 s < the study's 8.9e-6 s. At e 0.4, alpha 0.05
+// and the shear rate: measured in docs/time-step-audit.md). The damping grows as e falls and
+// with alpha, so the bound is lowest at e 0.2, alpha 0.09: 7.5e-6 s < the study's 8.9e-6 s. At e 0.4, alpha 0.05
 // it is 1.25e-5 s = 1.4 dt_0, where the accuracy report sees friction lost.
 // Evaluated at the pre-load overlap alpha d, like the bound above.
 struct StickSpinMode {
