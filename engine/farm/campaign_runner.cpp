@@ -119,10 +119,14 @@ void check_build(const std::string& store_path, const std::string& store_commit,
 }
 
 // Once every run has ended, nothing resumes: the relaxed states kept for shear runs still to
-// start (relaxed/) and the then empty checkpoint folder go.
+// start (relaxed/*.h5) go, and the folders with them if nothing else is left. Files a resume
+// found damaged and moved aside (*.damaged, *.damaged.2, ...) stay for the user to look at.
 void remove_finished_checkpoints(const std::string& checkpoints) {
   std::error_code ignored;
-  std::filesystem::remove_all(std::filesystem::path(checkpoints) / "relaxed", ignored);
+  const std::filesystem::path relaxed = std::filesystem::path(checkpoints) / "relaxed";
+  for (const auto& entry : std::filesystem::directory_iterator(relaxed, ignored))
+    if (entry.path().extension() == ".h5") std::filesystem::remove(entry.path(), ignored);
+  std::filesystem::remove(relaxed, ignored);      // only if empty
   std::filesystem::remove(checkpoints, ignored);  // only if empty
 }
 

@@ -53,7 +53,10 @@ for file in "${checkpoints[@]}"; do
 done
 grep -q "damaged relaxed state of relaxation .*'$relaxed'.*seal says.*moved to '$relaxed.damaged', recomputing it" \
   resume.log || { cat resume.log; fail "no warning naming the relaxed state"; }
-[[ -f $relaxed.damaged && -f $relaxed ]] || fail "the relaxed state was not kept aside and recomputed"
+# The recomputed relaxed state is removed with the other checkpoints once the campaign is done;
+# the damaged one stays aside (identical results below show the recomputation).
+[[ -f $relaxed.damaged ]] || fail "the damaged relaxed state was not kept aside"
+[[ ! -f $relaxed ]] || fail "the finished campaign left its relaxed state behind"
 store_check damaged.h5 counts done=3 failed=0
 compare_results reference.h5 damaged.h5
 
