@@ -10,7 +10,7 @@
 namespace orowan::engine {
 
 WorkerFault current_fault(std::size_t run) {
-  WorkerFault fault{.run = run};
+  WorkerFault fault{.run = run, .kind = FaultKind::data, .cause = {}};
   try {
     throw;
   } catch (const StorageFault& error) {

@@ -1,6 +1,7 @@
 #include "reduce/claims/selection.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -44,9 +45,8 @@ bool passes(const RunRow& row, const Selection& selection) {
 }
 
 std::string values_text(const std::vector<double>& values) {
-  std::string text;
-  for (const double value : values) text += (text.empty() ? "" : ", ") + fmt::format("{:g}", value);
-  return values.size() == 1 ? text : "{" + text + "}";
+  const std::string text = fmt::format("{:g}", fmt::join(values, ", "));
+  return values.size() == 1 ? text : fmt::format("{{{}}}", text);
 }
 
 }  // namespace
@@ -92,10 +92,9 @@ std::string Selection::description() const {
     parts.push_back(names);
   }
   if (!sizes.empty()) {
-    std::string text;
-    for (const auto& size : sizes)
-      text += (text.empty() ? "" : " ") + fmt::format("({},{})", size[0], size[1]);
-    parts.push_back(text);
+    std::vector<std::string> texts;
+    for (const auto& size : sizes) texts.push_back(fmt::format("({},{})", size[0], size[1]));
+    parts.push_back(fmt::format("{}", fmt::join(texts, " ")));
   }
   for (const ColumnFilter& filter : filters) {
     if (!filter.values.empty())
@@ -111,9 +110,7 @@ std::string Selection::description() const {
   if (regime == RegimeFilter::measured_single) parts.push_back("one measured dislocation");
   if (regime == RegimeFilter::proxy_single) parts.push_back("N(6-Z) alpha^1.5 <= 0.5");
   if (lowest_rates) parts.push_back(fmt::format("{} lowest rate(s)", *lowest_rates));
-  std::string text;
-  for (const std::string& part : parts) text += (text.empty() ? "" : ", ") + part;
-  return text.empty() ? "every run" : text;
+  return parts.empty() ? "every run" : fmt::format("{}", fmt::join(parts, ", "));
 }
 
 }  // namespace orowan::reduce::claims
