@@ -3,14 +3,12 @@
 #   grid[0]  the plateau at (400,40): 0.01 /s (strain 1: the run takes its full 100 s) and
 #            0.025 /s (meets (100,40) at 0.1 /s in v_d/v_s; strain 1 after 40 s); with
 #            campaigns/paper-sizes.yaml's (400,40) runs at 0.075 ... 0.25 /s;
-#   grid[1]  the friction slope c at low rate: (100,40) at 0.01 /s, mu_p 1e-2 and 0.1 (mu_p 0
-#            is the slice's run: three points for the line).
+#   grid[1]  the friction slope c at low rate: (100,40) at 0.01 /s, mu_p 1e-4, 1e-3, 1e-2 and
+#            0.1 (mu_p 0 is the slice's run: five points for the line).
 # Cut to fit the budget of the session that ran it (`orowan plan` prints the expected cost):
 # (400,40) at 0.003 /s (a 100 s run of 16821 particles, ~40 core-minutes: the plateau is read
-# from 0.01 and 0.025 /s), and mu_p 1e-4 and 1e-3 at 0.01 /s (full-length frictional runs of
-# ~25 core-minutes each; the slope's fit is carried by 1e-2 and 0.1, and the size of the 1e-4
-# effect is measured at 0.1 /s, campaigns/paper-sizes.yaml). scripts/reproduce sizes reruns it
-# (resumable).
+# from 0.01 and 0.025 /s, with the runs of campaigns/paper-sizes.yaml). scripts/reproduce sizes
+# reruns it (resumable).
 
 name: paper-low-rate
 store: paper-low-rate.h5
@@ -43,5 +41,5 @@ grid:
   - sizes: [[100, 40]]
     alpha: [0.05]
     shear_rate: [0.01]
-    friction: [1.0e-2, 0.1]
+    friction: [1.0e-4, 1.0e-3, 1.0e-2, 0.1]
     restitution: [0.4]
