@@ -36,9 +36,12 @@ claims:
     study: {value: 8.4e-4, tolerance: {errors: 2, relative: 0.2}}
 
   - id: plateau-flat-400
-    statement: "At (400,40) mu_b is flat at the lowest rates (<= 0.03 /s)"
+    # The three lowest (400,40) rates run: 0.01, 0.025 and 0.075 /s. The study's 0.003 /s was
+    # cut for the budget (campaigns/paper-low-rate.yaml), and two points give a slope without
+    # an error, so the range reaches 0.075 /s (v_d/v_s of (100,40) at 0.3 /s): a stricter test.
+    statement: "At (400,40) mu_b is flat at the lowest rates (its three lowest run: 0.01 ... 0.075 /s)"
     select: {sizes: [[400, 40]], alpha: 0.05, friction: 0, restitution: 0.4,
-             shear_rate: {max: 0.03}, window: 0.2, valid: true, regime: single, lowest_rates: 3}
+             shear_rate: {max: 0.075}, window: 0.2, valid: true, regime: single, lowest_rates: 3}
     statistic: {kind: fit, model: power, x: shear_rate, y: mu_b, parameter: exponent}
     study: {range: [-0.25, 0.25], text: "flat: |exponent| < 0.25"}
 
