@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -161,6 +162,25 @@ std::vector<std::string> member_names(const hdf5::File& file, const char* group)
   return names;
 }
 
+// The recorded series of the checkpoint. A column the file lacks (a checkpoint written before
+// that observable was recorded) reads as NaN, i.e. not measured, as the reducer reads a store
+// without it; every column has the records of the step column.
+RecordedSeries read_series(const hdf5::File& file) {
+  RecordedSeries series;
+  std::vector<bool> present(observable_count);
+  std::size_t records = 0;
+  for (std::size_t k = 0; k < observable_count; ++k) {
+    const std::string path = fmt::format("series/{}", store_layout::observables[k]);
+    present[k] = hdf5::exists(file, path);
+    if (!present[k]) continue;
+    series.columns[k] = hdf5::read_vector<double>(file, path);
+    records = series.columns[k].size();
+  }
+  for (std::size_t k = 0; k < observable_count; ++k)
+    if (!present[k]) series.columns[k].assign(records, std::nan(""));
+  return series;
+}
+
 void require(bool condition, const std::string& path, const std::string& what) {
   if (!condition) throw DamagedCheckpoint(fmt::format("'{}': {}", path, what));
 }
@@ -192,10 +212,7 @@ RunCheckpoint read_contents(const std::string& path, const std::string& expected
   for (const std::string& name : member_names(file, "integers")) {
     checkpoint.state.integers[name] = hdf5::read_vector<std::int64_t>(file, "integers/" + name);
   }
-  for (std::size_t k = 0; k < observable_count; ++k) {
-    checkpoint.series.columns[k] =
-        hdf5::read_vector<double>(file, fmt::format("series/{}", store_layout::observables[k]));
-  }
+  checkpoint.series = read_series(file);
   checkpoint.snapshots = read_snapshots(file);
   return checkpoint;
 }

@@ -1,7 +1,7 @@
 #pragma once
 // The observables a shear run records (store/recorded_series.hpp), in memory until the run ends
-// (checkpoints carry it, so a resumed run keeps its early records), and the one place that maps
-// kernel::Observables to the store's names.
+// (checkpoints carry it, so a resumed run keeps its early records). Which member of
+// kernel::Observables fills which column is observable_columns.hpp, by name.
 
 #include <array>
 

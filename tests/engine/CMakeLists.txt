@@ -1,6 +1,7 @@
 # Engine tests: HDF5 wrappers, store, lock file, scheduler, checkpoints and resume (label
 # `engine`), and whole campaigns under mpirun with 1, 2 and 4 ranks (labels `engine;mpi`).
 add_executable(engine_tests
+  checkpoint_series_test.cpp
   damaged_checkpoint_test.cpp
   hdf5_wrappers_test.cpp
   kernel_path_provenance_test.cpp
