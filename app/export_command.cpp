@@ -81,7 +81,8 @@ ParticleFrame frame_of_run(const hdf5::File& file, std::size_t row, const std::s
 std::vector<ParticleFrame> read_snapshot_frames(const engine::Store& store, std::size_t row,
                                                 const ExportOptions& options) {
   const hdf5::File& file = store.file();
-  if (run_value<std::int8_t>(file, "kind", row) != 1)
+  if (run_value<std::int8_t>(file, "kind", row) !=
+      static_cast<std::int8_t>(store_layout::RunKind::shear))
     throw std::invalid_argument(
         fmt::format("run {} is a relaxation: only shear runs take snapshots", options.run_id));
   if (!store.has_snapshots())
@@ -124,7 +125,8 @@ std::vector<ParticleFrame> read_frames(const ExportOptions& options) {
   if (options.all_snapshots || options.snapshot >= 0)
     return read_snapshot_frames(store, row, options);
   const std::vector<std::string> ids = store.runs().ids();
-  const bool shear = run_value<std::int8_t>(file, "kind", row) == 1;
+  const bool shear = run_value<std::int8_t>(file, "kind", row) ==
+                     static_cast<std::int8_t>(store_layout::RunKind::shear);
   const std::string state = options.state.empty() ? (shear ? "final" : "relaxed") : options.state;
   if (!shear && state == "final")
     throw std::invalid_argument(fmt::format(

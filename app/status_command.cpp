@@ -36,6 +36,7 @@
 #include "engine/store/lock_file.hpp"
 #include "engine/store/store.hpp"
 #include "hdf5/dataset.hpp"
+#include "store/store_layout.hpp"
 
 namespace orowan::app {
 namespace {
@@ -127,11 +128,14 @@ struct Verdict {
 
 std::map<std::int64_t, Verdict> read_verdicts(const hdf5::File& file) {
   std::map<std::int64_t, Verdict> verdicts;  // run row -> verdict
-  if (!hdf5::exists(file, "/results/reduced/numerically_valid")) return verdicts;
-  const auto run_row = hdf5::read_vector<std::int64_t>(file, "/results/reduced/run_row");
-  const auto valid = hdf5::read_vector<std::int8_t>(file, "/results/reduced/numerically_valid");
+  const auto reduced = [](const char* column) {
+    return fmt::format("{}/{}", store_layout::reduced, column);
+  };
+  if (!hdf5::exists(file, reduced("numerically_valid"))) return verdicts;
+  const auto run_row = hdf5::read_vector<std::int64_t>(file, reduced("run_row"));
+  const auto valid = hdf5::read_vector<std::int8_t>(file, reduced("numerically_valid"));
   const std::vector<std::string> reasons =
-      hdf5::Dataset::open(file, "/results/reduced/validity_reason").read_strings();
+      hdf5::Dataset::open(file, reduced("validity_reason")).read_strings();
   for (std::size_t k = 0; k < run_row.size(); ++k)
     verdicts[run_row[k]] = {valid.at(k) != 0, reasons.at(k)};
   return verdicts;

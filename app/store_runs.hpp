@@ -8,6 +8,7 @@
 
 #include "engine/store/run_table.hpp"
 #include "engine/store/store.hpp"
+#include "store/store_layout.hpp"
 
 namespace orowan::app {
 
@@ -15,14 +16,16 @@ struct StoreRuns {
   std::vector<std::string> ids;
   std::vector<engine::RunRecord> records;
   std::vector<engine::ProvenanceRecord> provenance;
-  std::vector<std::int8_t> kind;  // 0 relaxation, 1 shear
+  std::vector<std::int8_t> kind;  // store_layout::RunKind codes
   std::vector<std::int64_t> cells_x, rows, particles, steps;
   std::vector<double> alpha, restitution, shear_rate, friction;
   std::vector<double> estimated_core_seconds;  // the cost model's estimate of each run [s]
   bool adaptive = false;                       // shear runs may stop before their planned steps
 
   std::size_t size() const { return records.size(); }
-  bool shear(std::size_t row) const { return kind[row] == 1; }
+  bool shear(std::size_t row) const {
+    return kind[row] == static_cast<std::int8_t>(store_layout::RunKind::shear);
+  }
   // Whether the run has ended (done or failed): its provenance row is written.
   bool ended(std::size_t row) const;
   // particle_count x planned steps.

@@ -58,11 +58,10 @@ bool exists(const Object& location, std::string_view path) {
 namespace {
 
 void write_attribute_bytes(const Object& object, const std::string& name, hid_t type,
-                           const void* value) {
+                           const void* value, const Dataspace& space = Dataspace::scalar()) {
   if (has_attribute(object, name)) {
     check_status(H5Adelete(object.id(), name.c_str()), fmt::format("replace attribute '{}'", name));
   }
-  const Dataspace space = Dataspace::scalar();
   Handle attribute(
       check_id(H5Acreate2(object.id(), name.c_str(), type, space.id(), H5P_DEFAULT, H5P_DEFAULT),
                fmt::format("create attribute '{}'", name)),
@@ -101,6 +100,12 @@ void write_attribute(const Object& object, const std::string& name, std::int64_t
 
 void write_attribute(const Object& object, const std::string& name, double value) {
   write_attribute_bytes(object, name, H5T_NATIVE_DOUBLE, &value);
+}
+
+void write_array_attribute(const Object& object, const std::string& name,
+                           std::span<const std::int8_t> values) {
+  write_attribute_bytes(object, name, H5T_NATIVE_INT8, values.data(),
+                        Dataspace::simple({static_cast<hsize_t>(values.size())}));
 }
 
 bool has_attribute(const Object& object, const std::string& name) {

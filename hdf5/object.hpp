@@ -5,6 +5,7 @@
 #include <hdf5.h>
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -43,6 +44,9 @@ bool exists(const Object& location, std::string_view path);
 void write_attribute(const Object& object, const std::string& name, const std::string& value);
 void write_attribute(const Object& object, const std::string& name, std::int64_t value);
 void write_attribute(const Object& object, const std::string& name, double value);
+// A 1-D int8 array attribute (e.g. CF flag_values beside an int8 column of codes).
+void write_array_attribute(const Object& object, const std::string& name,
+                           std::span<const std::int8_t> values);
 bool has_attribute(const Object& object, const std::string& name);
 std::string read_string_attribute(const Object& object, const std::string& name);
 std::int64_t read_integer_attribute(const Object& object, const std::string& name);

@@ -94,10 +94,13 @@ StoreReader::StoreReader(const std::string& path, const LegacyMaterial& legacy_m
   const auto status = column<std::int64_t>(table, "status", rows, path);
   const auto series_length = column<std::int64_t>(table, "series_length", rows, path);
 
+  const auto is_relaxation = [&](std::size_t row) {
+    return kind[row] == static_cast<std::int64_t>(layout::RunKind::relaxation);
+  };
   for (std::size_t row = 0; row < rows; ++row)
-    if (kind[row] == 0) ++counts_.relaxations;
+    if (is_relaxation(row)) ++counts_.relaxations;
   for (std::size_t row = 0; row < rows; ++row) {
-    if (kind[row] == 0) continue;
+    if (is_relaxation(row)) continue;
     if (row < counts_.relaxations)
       throw std::runtime_error(fmt::format(
           "{}: run table row {} is a shear run before the last relaxation (relaxations come "

@@ -22,6 +22,8 @@ inline constexpr const char* runs = "/results/runs";
 inline constexpr const char* series = "/results/series";
 inline constexpr const char* relaxed = "/results/relaxed";
 inline constexpr const char* final_state = "/results/final";
+// Written by `orowan reduce` (docs/reduce.md), absent before.
+inline constexpr const char* reduced = "/results/reduced";
 // Present only in stores of campaigns with protocol.snapshot_interval.
 inline constexpr const char* snapshots = "/results/snapshots";
 inline constexpr const char* provenance = "/provenance";
@@ -62,8 +64,31 @@ inline constexpr std::size_t stop_reason_width = store_schema::stop_reason_width
 inline constexpr std::size_t host_width = store_schema::host_width;
 inline constexpr std::size_t utc_width = store_schema::utc_width;
 
-// /results/runs/status
+// /results/runs/kind; the words are the dataset's flag_meanings (store_schema.hpp).
+enum class RunKind : std::int8_t { relaxation = 0, shear = 1 };
+
+// /results/runs/status; the words are the dataset's flag_meanings.
 enum class RunStatus : std::int8_t { pending = 0, running = 1, done = 2, failed = 3 };
+
+// The codes above and the words the file carries beside them (flag_meanings) agree.
+namespace flag_check {
+template <class Code>
+constexpr bool word_of(std::string_view meanings, Code code, std::string_view word) {
+  return store_schema::flag_meaning(meanings, static_cast<std::size_t>(code)) == word;
+}
+constexpr std::string_view kinds =
+    store_schema::find(store_schema::run_parameters, "kind")->flag_meanings;
+constexpr std::string_view statuses =
+    store_schema::find(store_schema::run_state, "status")->flag_meanings;
+static_assert(store_schema::flag_count(kinds) == 2 &&
+              word_of(kinds, RunKind::relaxation, "relaxation") &&
+              word_of(kinds, RunKind::shear, "shear"));
+static_assert(store_schema::flag_count(statuses) == 4 &&
+              word_of(statuses, RunStatus::pending, "pending") &&
+              word_of(statuses, RunStatus::running, "running") &&
+              word_of(statuses, RunStatus::done, "done") &&
+              word_of(statuses, RunStatus::failed, "failed"));
+}  // namespace flag_check
 
 // /results/series/<name>: the recorded observables of every shear run (kernel/observables.hpp).
 inline constexpr std::array observables = store_schema::names_of(store_schema::series);

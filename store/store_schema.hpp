@@ -8,6 +8,7 @@
 // Units are SI, "1" for a dimensionless number (counts, codes, indices and strings too), as in
 // CF conventions. Row and column meanings are in docs/store.md.
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -26,6 +27,9 @@ struct Dataset {
   std::string_view units;
   std::string_view long_name;
   std::string_view description;
+  // A column of codes 0, 1, ...: the word of each code, space-separated (CF `flag_meanings`;
+  // the writer adds `flag_values` = 0, 1, ... of the dataset's type). Empty for other datasets.
+  std::string_view flag_meanings = {};
 };
 
 inline constexpr double nan = std::numeric_limits<double>::quiet_NaN();
@@ -93,7 +97,7 @@ inline constexpr Dataset campaign_yaml = {
 inline constexpr std::array run_parameters = {
     Dataset{"id", Type::string, id_width, 0, "1", "run identity",
             "hash of the run's parameters and the protocol (16 hex digits)"},
-    Dataset{"kind", Type::int8, 0, 0, "1", "run kind", "0 relaxation, 1 shear"},
+    Dataset{"kind", Type::int8, 0, 0, "1", "run kind", "0 relaxation, 1 shear", "relaxation shear"},
     Dataset{"relaxation_index", Type::int64, 0, 0, "1", "relaxation row",
             "shear run: row of its relaxation; relaxation: its own row"},
     Dataset{"N_x", Type::int64, 0, 0, "1", "columns", "columns of the lower half-crystal"},
@@ -129,7 +133,8 @@ inline constexpr std::array run_parameters = {
 
 // /results/runs: the state, written by the master while the campaign runs.
 inline constexpr std::array run_state = {
-    Dataset{"status", Type::int8, 0, 0, "1", "status", "0 pending, 1 running, 2 done, 3 failed"},
+    Dataset{"status", Type::int8, 0, 0, "1", "status", "0 pending, 1 running, 2 done, 3 failed",
+            "pending running done failed"},
     Dataset{"steps_done", Type::int64, 0, 0, "1", "steps done",
             "steps completed (at the last checkpoint while running)"},
     Dataset{"failure_step", Type::int64, 0, -1, "1", "failure step",
@@ -247,6 +252,29 @@ inline constexpr std::array snapshot_times = {
             "shear strain at the snapshot, the series' strain at the same step"},
     Dataset{"time", Type::float64, 0, nan, "s", "snapshot time", "step dt since the shear began"},
 };
+
+// The number of words of a flag_meanings text (codes 0 .. count - 1).
+constexpr std::size_t flag_count(std::string_view meanings) {
+  std::size_t count = 0;
+  bool in_word = false;
+  for (const char c : meanings) {
+    if (c != ' ' && !in_word) ++count;
+    in_word = c != ' ';
+  }
+  return count;
+}
+
+// The word of code `code` in a flag_meanings text; "" for a code beyond its words.
+constexpr std::string_view flag_meaning(std::string_view meanings, std::size_t code) {
+  std::size_t begin = 0;
+  for (std::size_t k = 0; begin < meanings.size(); ++k) {
+    while (begin < meanings.size() && meanings[begin] == ' ') ++begin;
+    const std::size_t end = std::min(meanings.find(' ', begin), meanings.size());
+    if (k == code) return meanings.substr(begin, end - begin);
+    begin = end;
+  }
+  return {};
+}
 
 // The names of a table's datasets, in its order.
 template <std::size_t N>

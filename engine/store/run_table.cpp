@@ -29,6 +29,12 @@ constexpr bool in_schema(const char* const (&names)[N]) {
 }
 static_assert(in_schema(integer_parameters) && in_schema(real_parameters));
 
+// The plan's run kinds are written as the store's codes (kind's flag_meanings).
+static_assert(static_cast<std::int8_t>(RunKind::relaxation) ==
+                  static_cast<std::int8_t>(layout::RunKind::relaxation) &&
+              static_cast<std::int8_t>(RunKind::shear) ==
+                  static_cast<std::int8_t>(layout::RunKind::shear));
+
 // The phase columns follow the kernel's phases, in its order.
 constexpr bool phase_columns_follow_the_kernel() {
   for (std::size_t k = 0; k < kernel::step_phase_count; ++k) {

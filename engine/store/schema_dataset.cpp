@@ -72,6 +72,14 @@ void write_schema_attributes(const hdf5::Object& dataset, const store_schema::Da
   hdf5::write_attribute(dataset, "units", std::string(entry.units));
   hdf5::write_attribute(dataset, "long_name", std::string(entry.long_name));
   hdf5::write_attribute(dataset, "description", std::string(entry.description));
+  if (entry.flag_meanings.empty()) return;
+  // CF conventions: flag_values of the dataset's own type, one per word of flag_meanings.
+  if (entry.type != Type::int8)
+    throw std::logic_error("flag_meanings are for int8 columns of codes only");
+  std::vector<std::int8_t> codes(store_schema::flag_count(entry.flag_meanings));
+  std::iota(codes.begin(), codes.end(), std::int8_t{0});
+  hdf5::write_array_attribute(dataset, "flag_values", codes);
+  hdf5::write_attribute(dataset, "flag_meanings", std::string(entry.flag_meanings));
 }
 
 hdf5::Dataset create_dimension_scale(const hdf5::Object& group, const store_schema::Dataset& entry,

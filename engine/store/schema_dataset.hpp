@@ -18,7 +18,8 @@ namespace orowan::engine {
 hdf5::Dataset create_schema_dataset(const hdf5::Object& group, const store_schema::Dataset& entry,
                                     const hdf5::Dimensions& dimensions);
 
-// Writes the schema attributes of `entry` on `dataset`.
+// Writes the schema attributes of `entry` on `dataset`: units, long_name, description and, for
+// a column of codes, flag_values and flag_meanings.
 void write_schema_attributes(const hdf5::Object& dataset, const store_schema::Dataset& entry);
 
 // A dimension scale (1-D int64, `entry.name` in `group`) of `size` entries; its values are

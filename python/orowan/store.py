@@ -13,7 +13,7 @@ from orowan.tables import COUNTS, LABELS, labels_of, plain, read_table, text  # 
 MATERIAL = ("density", "diameter", "youngs_modulus", "poisson_ratio")
 MATERIAL_UNITS = {"density": "kg/m^3", "diameter": "m", "youngs_modulus": "Pa",
                   "poisson_ratio": "1"}
-SHEAR = "shear"  # /results/runs/kind of a shear run ("relaxation" the other)
+SHEAR = "shear"  # the word of a shear run in /results/runs/kind (its flag_meanings)
 NOT_RECORDED = -1  # a count's value past a run's last record in to_xarray (NaN in the store)
 
 

@@ -9,9 +9,10 @@ import pandas as pd
 # The attributes store_schema.hpp writes on every dataset, copied into .attrs[<label>][column].
 LABELS = ("units", "long_name", "description")
 
-# Columns stored as small integer codes (store_schema.hpp: the code's meaning is in the
-# dataset's description, e.g. "0 pending, 1 running, 2 done, 3 failed"), read as the words the
-# command line prints: pandas categoricals whose categories are in code order.
+# Columns stored as small integer codes, read as the words the command line prints: pandas
+# categoricals whose categories are in code order. The words are the dataset's CF attributes
+# `flag_meanings` (space-separated, in the order of `flag_values`); these are the words of a
+# store written before those attributes (store_schema.hpp: the same codes).
 CODES = {
     "kind": ("relaxation", "shear"),
     "status": ("pending", "running", "done", "failed"),
@@ -43,9 +44,27 @@ def labels_of(datasets):
                     if label in dataset.attrs} for label in LABELS}
 
 
-def as_words(name, codes):
-    """The integer `codes` of column `name` (one of CODES) as a pandas Categorical of words."""
-    return pd.Categorical.from_codes(np.asarray(codes, dtype=np.int64), categories=CODES[name])
+def code_words(name, dataset):
+    """{code: word} of a coded column: from its flag_values / flag_meanings attributes, else
+    (an older store) from CODES; None for a column that is not coded."""
+    if "flag_meanings" in dataset.attrs:
+        words = str(text(dataset.attrs["flag_meanings"])).split()
+        values = np.asarray(dataset.attrs.get("flag_values", np.arange(len(words)))).ravel()
+        if len(values) != len(words):
+            raise ValueError(f"{dataset.name}: {len(values)} flag_values, {len(words)} "
+                             "flag_meanings")
+        return {int(value): word for value, word in zip(values, words)}
+    if name in CODES:
+        return dict(enumerate(CODES[name]))
+    return None
+
+
+def as_words(codes, words):
+    """The integer `codes` as a pandas Categorical of `words` ({code: word}), in code order."""
+    ordered = sorted(words)
+    position = {code: k for k, code in enumerate(ordered)}
+    return pd.Categorical.from_codes([position[int(code)] for code in np.asarray(codes)],
+                                     categories=[words[code] for code in ordered])
 
 
 def is_scale(dataset):
@@ -56,8 +75,9 @@ def read_table(group, index_name="run"):
     """The 1-D datasets of `group` as a DataFrame (strings decoded), labels in .attrs."""
     columns = {name: dataset for name, dataset in group.items()
                if dataset.ndim == 1 and not is_scale(dataset)}
-    frame = pd.DataFrame({name: as_words(name, dataset[()]) if name in CODES else
-                          text(dataset[()]) for name, dataset in columns.items()})
+    words = {name: code_words(name, dataset) for name, dataset in columns.items()}
+    frame = pd.DataFrame({name: text(dataset[()]) if words[name] is None else
+                          as_words(dataset[()], words[name]) for name, dataset in columns.items()})
     if index_name in group and is_scale(group[index_name]):
         frame.index = pd.Index(group[index_name][()], name=index_name)
     else:  # a store written before the dimension scales: the row number

@@ -5,6 +5,8 @@ Environment: OROWAN_TEST_STORE (a store of campaigns/tiny.yaml, reduced), PYTHON
 repository's python/ folder.
 """
 import os
+import shutil
+import tempfile
 import unittest
 
 os.environ.setdefault("HDF5_USE_FILE_LOCKING", "FALSE")
@@ -49,6 +51,36 @@ class Reader(unittest.TestCase):
             description = self.file[f"results/runs/{name}"].attrs["description"].decode()
             self.assertEqual(description, ", ".join(f"{code} {word}" for code, word in
                                                     enumerate(words)))
+
+    def test_codes_carry_their_words(self):
+        # CF flag_values (the dataset's dtype) and flag_meanings on each coded column; the
+        # built-in words (for older stores) are the same
+        from orowan.tables import CODES
+        for name, words in CODES.items():
+            data = self.file[f"results/runs/{name}"]
+            values = data.attrs["flag_values"]
+            self.assertEqual(values.dtype, data.dtype)
+            np.testing.assert_array_equal(values, np.arange(len(words)))
+            self.assertEqual(data.attrs["flag_meanings"].decode().split(), list(words))
+
+    def test_words_come_from_the_file(self):
+        # a copy whose words are changed reads with the new words; one without the attributes
+        # (a store written before them) with the built-in ones
+        with tempfile.TemporaryDirectory() as directory:
+            copy = os.path.join(directory, "copy.h5")
+            shutil.copy(STORE, copy)
+            with h5py.File(copy, "r+", locking=False) as file:
+                file["results/runs/kind"].attrs["flag_meanings"] = np.bytes_("relax sheared")
+                del file["results/runs/status"].attrs["flag_values"]
+                del file["results/runs/status"].attrs["flag_meanings"]
+            with orowan.open_store(copy) as store:
+                runs = store.runs()
+            self.assertEqual(list(runs["kind"].cat.categories), ["relax", "sheared"])
+            self.assertEqual(list(runs["kind"]),
+                             ["relax"] * RELAXATIONS + ["sheared"] * SHEAR_RUNS)
+            self.assertEqual(list(runs["status"].cat.categories),
+                             ["pending", "running", "done", "failed"])
+            self.assertEqual(list(runs["status"]), list(self.store.runs()["status"]))
 
     def test_series_of_one_run(self):
         runs = self.store.runs()

@@ -1,19 +1,15 @@
 // Writes the dataset tables of docs/store.md from store/store_schema.hpp, or checks that the
-// document holds them (between the "schema tables" markers), so the two cannot drift apart.
-//
-//   store_schema_doc --print             the tables, to stdout
-//   store_schema_doc --check docs/store.md   exit 1 (and show the tables) if they differ
-//   store_schema_doc --write docs/store.md   replace the tables in the document
+// document holds them (between the "schema tables" markers), so the two cannot drift apart
+// (tests/docs/generated_section.hpp: --print, --check FILE, --write FILE).
 
 #include <fmt/format.h>
 
-#include <fstream>
-#include <iostream>
 #include <span>
 #include <sstream>
 #include <string>
 
 #include "store/store_schema.hpp"
+#include "tests/docs/generated_section.hpp"
 
 namespace {
 
@@ -46,9 +42,22 @@ void table(std::ostream& out, std::string_view title, std::span<const schema::Da
   }
 }
 
+// The coded columns of `entries`: CF flag_values (0, 1, ... of the column's type) and
+// flag_meanings, written as attributes of the dataset.
+void flag_rows(std::ostream& out, std::string_view group,
+               std::span<const schema::Dataset> entries) {
+  for (const schema::Dataset& entry : entries) {
+    if (entry.flag_meanings.empty()) continue;
+    std::string values;
+    for (std::size_t k = 0; k < schema::flag_count(entry.flag_meanings); ++k)
+      values += fmt::format("{}{}", k ? ", " : "", k);
+    out << fmt::format("| `{}/{}` | {} [{}] | `{}` |\n", group, entry.name, type_name(entry),
+                       values, entry.flag_meanings);
+  }
+}
+
 std::string tables() {
   std::ostringstream out;
-  out << begin_marker << "\n";
   const schema::Dataset yaml[] = {schema::campaign_yaml};
   table(out, "`/campaign` (a string scalar):", yaml);
   table(out,
@@ -69,51 +78,18 @@ std::string tables() {
   const schema::Dataset scales[] = {schema::run_scale, schema::record_scale, schema::particle_scale,
                                     schema::snapshot_scale};
   table(out, "Dimension scales, int64 (in each group whose datasets have that dimension):", scales);
-  out << "\n" << end_marker;
+  out << "\nColumns of codes, with the CF attributes `flag_values` (an array of the dataset's "
+         "type) and `flag_meanings` (the words of the codes in that order, space-separated):\n\n";
+  out << "| dataset | flag_values | flag_meanings |\n";
+  out << "| --- | --- | --- |\n";
+  flag_rows(out, "/results/runs", schema::run_parameters);
+  flag_rows(out, "/results/runs", schema::run_state);
   return out.str();
-}
-
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string mode = argc > 1 ? argv[1] : "--print";
-  if (mode == "--print") {
-    std::cout << tables() << "\n";
-    return 0;
-  }
-  if (argc < 3) {
-    std::cerr << "usage: store_schema_doc --print | --check FILE | --write FILE\n";
-    return 2;
-  }
-  const std::string path = argv[2];
-  std::string text = read(path);
-  const std::size_t begin = text.find(begin_marker);
-  const std::size_t end = text.find(end_marker);
-  if (begin == std::string::npos || end == std::string::npos || end < begin) {
-    std::cerr << path << ": no schema tables markers\n";
-    return 1;
-  }
-  const std::size_t stop = end + end_marker.size();
-  const std::string expected = tables();
-  if (mode == "--write") {
-    text.replace(begin, stop - begin, expected);
-    std::ofstream(path) << text;
-    return 0;
-  }
-  if (text.compare(begin, stop - begin, expected) != 0) {
-    std::cerr << path << " does not match store/store_schema.hpp; regenerate it with\n"
-              << "  store_schema_doc --write " << path << "\nExpected:\n"
-              << expected << "\n";
-    return 1;
-  }
-  std::cout << path << ": the schema tables match store/store_schema.hpp\n";
-  return 0;
+  return orowan::testing::generated_section_main(
+      argc, argv, {begin_marker, end_marker, "store/store_schema.hpp", tables()});
 }
