@@ -14,7 +14,7 @@ namespace orowan::reduce {
 namespace {
 
 bool matches(const ReducedRun& run, const PlateauSelection& selection) {
-  return run.fit_candidate && run.in_regime && std::isfinite(run.mu_b) &&
+  return run.fit_candidate && run.in_regime && std::isfinite(run.mu_b.mean) &&
          (!selection.cells_x || run.cells_x == *selection.cells_x) &&
          (!selection.rows || run.rows == *selection.rows) &&
          (!selection.restitution || std::abs(run.restitution - *selection.restitution) < 1e-12);
@@ -70,9 +70,9 @@ PlateauFit fit_plateau(std::span<const ReducedRun> runs, const PlateauSelection&
     const ReducedRun& run = runs[subset[static_cast<std::size_t>(k)]];
     design(k, 0) = 1.0;
     design(k, 1) = run.friction;
-    values(k) = run.mu_b;
-    fit.weighted = fit.weighted && run.mu_b_error_reliable && run.mu_b_error > 0.0;
-    weights(k) = fit.weighted ? 1.0 / (run.mu_b_error * run.mu_b_error) : 1.0;
+    values(k) = run.mu_b.mean;
+    fit.weighted = fit.weighted && run.mu_b.reliable && run.mu_b.error > 0.0;
+    weights(k) = fit.weighted ? 1.0 / (run.mu_b.error * run.mu_b.error) : 1.0;
   }
   if (!fit.weighted) weights.setOnes();
   const stats::LinearFit linear = stats::linear_least_squares(design, values, weights);

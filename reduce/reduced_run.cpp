@@ -35,17 +35,10 @@ ReducedRun reduce_run(const ShearRun& run, const RecordedSeries& series,
   const stats::SteadyValue sigma_yy = stats::steady_value(series.sigma_yy(), fraction);
   const stats::SteadyValue sigma_xy = stats::steady_value(series.sigma_xy(), fraction);
   const stats::SteadyValue deficit = stats::steady_value(series.coordination_deficit(), fraction);
-  reduced.sigma_xx = sigma_xx.mean;
-  reduced.sigma_xx_error = sigma_xx.error;
-  reduced.sigma_yy = sigma_yy.mean;
-  reduced.sigma_yy_error = sigma_yy.error;
-  reduced.sigma_yy_block_size = static_cast<std::int64_t>(sigma_yy.block_size);
-  reduced.sigma_xy = sigma_xy.mean;
-  reduced.sigma_xy_error = sigma_xy.error;
-  reduced.sigma_xy_block_size = static_cast<std::int64_t>(sigma_xy.block_size);
-  reduced.coordination_deficit = deficit.mean;
-  reduced.coordination_deficit_error = deficit.error;
-  reduced.coordination_deficit_block_size = static_cast<std::int64_t>(deficit.block_size);
+  reduced.sigma_xx = sigma_xx;
+  reduced.sigma_yy = sigma_yy;
+  reduced.sigma_xy = sigma_xy;
+  reduced.coordination_deficit = deficit;
 
   const double alpha_three_halves = std::pow(run.alpha, 1.5);
   reduced.scaled_deficit = scaled_deficit(deficit.mean, run.alpha);
@@ -62,10 +55,7 @@ ReducedRun reduce_run(const ShearRun& run, const RecordedSeries& series,
     // mu_b = -sigma_xy / sigma_yy: the ratio of the means, not the mean of the ratio.
     const stats::SteadyValue ratio =
         stats::steady_bulk_friction(series.sigma_xy(), series.sigma_yy(), fraction);
-    reduced.mu_b = ratio.mean;
-    reduced.mu_b_error = ratio.error;
-    reduced.mu_b_block_size = static_cast<std::int64_t>(ratio.block_size);
-    reduced.mu_b_error_reliable = ratio.reliable;
+    reduced.mu_b = ratio;
     reliable = reliable && ratio.reliable;
     reduced.inertial_number =
         inertial_number(run.shear_rate, material.diameter, sigma_yy.mean, material.density);
@@ -73,7 +63,7 @@ ReducedRun reduce_run(const ShearRun& run, const RecordedSeries& series,
         reduced.inertial_number * sigma_yy.error / (2.0 * sigma_yy.mean);
   } else {
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    reduced.mu_b = reduced.mu_b_error = nan;
+    reduced.mu_b.mean = reduced.mu_b.error = nan;
     reduced.inertial_number = reduced.inertial_number_error = nan;
     reliable = false;
   }
@@ -81,7 +71,7 @@ ReducedRun reduce_run(const ShearRun& run, const RecordedSeries& series,
   reduced.time_step = run.time_step;
 
   const Validity validity =
-      assess_validity(run, series, begin, reduced.mu_b, material, settings.validity);
+      assess_validity(run, series, begin, reduced.mu_b.mean, material, settings.validity);
   reduced.mu_b_wall = validity.mu_b_wall;
   reduced.mu_b_wall_error = validity.mu_b_wall_error;
   reduced.wall_mismatch = validity.wall_mismatch;

@@ -17,6 +17,7 @@
 #include "reduce/dislocation_glide.hpp"
 #include "reduce/shear_run.hpp"
 #include "reduce/validity.hpp"
+#include "stats/steady_value.hpp"
 
 namespace orowan::reduce {
 
@@ -39,15 +40,12 @@ struct ReducedRun {
   double window_fraction = 0.0;     // the final fraction of the series averaged (--window)
   double window_start_strain = 0.0;
 
-  double sigma_xx = 0.0, sigma_xx_error = 0.0;  // [Pa]
-  double sigma_yy = 0.0, sigma_yy_error = 0.0;  // [Pa]
-  double sigma_xy = 0.0, sigma_xy_error = 0.0;  // [Pa]
-  std::int64_t sigma_yy_block_size = 0, sigma_xy_block_size = 0;
-  double mu_b = 0.0, mu_b_error = 0.0;
-  std::int64_t mu_b_block_size = 0;
-  bool mu_b_error_reliable = false;
-  double coordination_deficit = 0.0, coordination_deficit_error = 0.0;  // N (6 - Z)
-  std::int64_t coordination_deficit_block_size = 0;
+  // Steady values: mean, standard error, block size and reliability (steady_value.hpp).
+  stats::SteadyValue sigma_xx;              // [Pa]
+  stats::SteadyValue sigma_yy;              // [Pa]
+  stats::SteadyValue sigma_xy;              // [Pa]
+  stats::SteadyValue mu_b;                  // -<sigma_xy>/<sigma_yy>; NaN when not confined
+  stats::SteadyValue coordination_deficit;  // N (6 - Z)
   double scaled_deficit = 0.0, scaled_deficit_error = 0.0;  // N (6 - Z) alpha^{3/2}
   double inertial_number = 0.0, inertial_number_error = 0.0;
   double dislocation_speed = 0.0;  // v_d [m/s]

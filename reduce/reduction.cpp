@@ -14,7 +14,7 @@ namespace orowan::reduce {
 namespace {
 
 FrictionSample friction_sample(const ReducedRun& run) {
-  return {run.mu_b, run.friction, run.kappa, run.alpha, run.velocity_ratio};
+  return {run.mu_b.mean, run.friction, run.kappa, run.alpha, run.velocity_ratio};
 }
 
 void fit_empirical_model(Reduction& reduction) {
@@ -22,7 +22,7 @@ void fit_empirical_model(Reduction& reduction) {
   std::vector<std::size_t> used;
   for (std::size_t i = 0; i < reduction.runs.size(); ++i) {
     const ReducedRun& run = reduction.runs[i];
-    if (run.fit_candidate && run.in_regime && run.mu_b > 0.0 && std::isfinite(run.mu_b)) {
+    if (run.fit_candidate && run.in_regime && run.mu_b.mean > 0.0 && std::isfinite(run.mu_b.mean)) {
       samples.push_back(friction_sample(run));
       used.push_back(i);
     }
@@ -43,12 +43,12 @@ void measure_collapse(Reduction& reduction) {
   std::vector<long> group;
   std::map<std::pair<double, double>, long> labels;  // (mu_p, e) -> group label
   for (const ReducedRun& run : reduction.runs) {
-    if (!run.fit_candidate || !(run.mu_b > 0.0) || !std::isfinite(run.mu_b) ||
+    if (!run.fit_candidate || !(run.mu_b.mean > 0.0) || !std::isfinite(run.mu_b.mean) ||
         !(run.inertial_number > 0.0))
       continue;
     velocity_ratio.push_back(run.velocity_ratio);
     inertial.push_back(run.inertial_number);
-    mu_b.push_back(run.mu_b);
+    mu_b.push_back(run.mu_b.mean);
     const auto key = std::make_pair(run.friction, run.restitution);
     group.push_back(labels.emplace(key, static_cast<long>(labels.size())).first->second);
   }

@@ -43,9 +43,9 @@ void append_table(std::string& text, const Reduction& reduction, std::size_t max
         "{:>9} {:>5.3f} {:>10.3g} {:>8.0e} {:>11.2f} {:>9.3e} {:>20}{:1} {:>4} {:>9.3e} {:>9.2f} "
         "{:>11.3f} {:>4}\n",
         fmt::format("({},{})", run.cells_x, run.rows), run.alpha, run.shear_rate, run.friction,
-        run.restitution, run.velocity_ratio, with_error(run.mu_b, run.mu_b_error),
-        run.mu_b_error_reliable ? "" : "*", run.mu_b_block_size, run.inertial_number,
-        run.coordination_deficit, run.scaled_deficit, run.single_dislocation ? "yes" : "no");
+        run.restitution, run.velocity_ratio, with_error(run.mu_b.mean, run.mu_b.error),
+        run.mu_b.reliable ? "" : "*", run.mu_b.block_size, run.inertial_number,
+        run.coordination_deficit.mean, run.scaled_deficit, run.single_dislocation ? "yes" : "no");
   });
 }
 

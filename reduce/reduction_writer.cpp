@@ -20,46 +20,52 @@ namespace orowan::reduce {
 
 namespace {
 
-constexpr const char* reduced_group = "/results/reduced";
-
+// The cells of one column, one per run, as `T`.
 template <class T>
-std::vector<T> values_of(const std::vector<ReducedRun>& runs, T ReducedRun::*member) {
+std::vector<T> values_of(const std::vector<ReducedRun>& runs, const ReducedColumn& column) {
   std::vector<T> values;
   values.reserve(runs.size());
-  for (const ReducedRun& run : runs) values.push_back(run.*member);
+  for (const ReducedRun& run : runs) values.push_back(std::get<T>(column.cell(run)));
   return values;
 }
 
 void write_column(const hdf5::Group& group, const ReducedColumn& column,
                   const std::vector<ReducedRun>& runs) {
-  const std::string name = column.name;
-  std::visit(
-      [&](auto member) {
-        using Member = std::remove_cvref_t<decltype(runs.front().*member)>;
-        if constexpr (std::is_same_v<Member, std::string>) {
-          // Fixed-length strings as wide as the longest value (ids: 16; validity reasons: long).
-          const std::vector<std::string> values = values_of(runs, member);
-          std::size_t width = store_layout::id_width;
-          for (const std::string& value : values) width = std::max(width, value.size());
-          const hdf5::Dataset dataset = hdf5::create_string_column(group, name, runs.size(), width);
-          if (!runs.empty()) dataset.write_strings(0, values);
-        } else if constexpr (std::is_same_v<Member, bool>) {
-          std::vector<std::int8_t> flags;
-          for (const ReducedRun& run : runs) flags.push_back(run.*member ? 1 : 0);
-          hdf5::write_vector<std::int8_t>(group, name, flags);
-        } else {
-          hdf5::write_vector<Member>(group, name, values_of(runs, member));
-        }
-      },
-      column.member);
+  const std::string name = column.name();
+  switch (column.description.type) {
+    case store_schema::Type::string: {
+      // Fixed-length strings as wide as the longest value (ids: 16; validity reasons: long).
+      const std::vector<std::string> values = values_of<std::string>(runs, column);
+      std::size_t width = store_layout::id_width;
+      for (const std::string& value : values) width = std::max(width, value.size());
+      const hdf5::Dataset dataset = hdf5::create_string_column(group, name, runs.size(), width);
+      if (!runs.empty()) dataset.write_strings(0, values);
+      break;
+    }
+    case store_schema::Type::int8: {
+      std::vector<std::int8_t> flags;
+      for (const bool flag : values_of<bool>(runs, column)) flags.push_back(flag ? 1 : 0);
+      hdf5::write_vector<std::int8_t>(group, name, flags);
+      break;
+    }
+    case store_schema::Type::int64:
+      hdf5::write_vector<std::int64_t>(group, name, values_of<std::int64_t>(runs, column));
+      break;
+    case store_schema::Type::float64:
+      hdf5::write_vector<double>(group, name, values_of<double>(runs, column));
+      break;
+  }
   const hdf5::Dataset dataset = hdf5::Dataset::open(group, name);
-  hdf5::write_attribute(dataset, "unit", std::string(column.unit));
-  hdf5::write_attribute(dataset, "meaning", std::string(column.meaning));
-  // The store's labels (store/store_schema.hpp): "1" for dimensionless, as on every dataset.
-  const std::string units = *column.unit == '\0' ? "1" : column.unit;
-  hdf5::write_attribute(dataset, "units", units);
-  hdf5::write_attribute(dataset, "long_name", std::string(column.meaning));
-  hdf5::write_attribute(dataset, "description", std::string(column.meaning));
+  // The store's labels (store/store_schema.hpp), as on every dataset of the store.
+  const store_schema::Dataset& description = column.description;
+  hdf5::write_attribute(dataset, "units", std::string(description.units));
+  hdf5::write_attribute(dataset, "long_name", std::string(description.long_name));
+  hdf5::write_attribute(dataset, "description", std::string(description.description));
+  // The table's first labels, kept for the readers written against them: `unit` ("" for
+  // dimensionless) and `meaning`.
+  const std::string unit = description.units == "1" ? "" : std::string(description.units);
+  hdf5::write_attribute(dataset, "unit", unit);
+  hdf5::write_attribute(dataset, "meaning", std::string(description.description));
 }
 
 void write_fit_attributes(const hdf5::Group& group, const Reduction& reduction) {
@@ -135,8 +141,8 @@ std::string csv_field(const T& value) {
 void write_reduction(const std::string& store_path, const Reduction& reduction) {
   const hdf5::File file =
       hdf5::File::open(store_path, hdf5::File::Mode::read_write, hdf5::serial_file_access());
-  remove_if_exists(file, reduced_group);
-  const hdf5::Group group = hdf5::Group::create(file, reduced_group);
+  remove_if_exists(file, store_layout::reduced);
+  const hdf5::Group group = hdf5::Group::create(file, store_layout::reduced);
   for (const ReducedColumn& column : reduced_columns()) write_column(group, column, reduction.runs);
   write_fit_attributes(group, reduction);
   file.flush();
@@ -146,12 +152,12 @@ void write_csv(const std::string& path, const std::vector<ReducedRun>& runs) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error(fmt::format("{}: cannot open for writing", path));
   const std::vector<ReducedColumn>& columns = reduced_columns();
-  for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c].name;
+  for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c].name();
   out << '\n';
   for (const ReducedRun& run : runs) {
     for (std::size_t c = 0; c < columns.size(); ++c)
       out << (c ? "," : "")
-          << std::visit([&](auto member) { return csv_field(run.*member); }, columns[c].member);
+          << std::visit([](const auto& value) { return csv_field(value); }, columns[c].cell(run));
     out << '\n';
   }
   if (!out) throw std::runtime_error(fmt::format("{}: write failed", path));
@@ -174,8 +180,8 @@ void write_csv_units(const std::string& path) {
   };
   out << "column,units,description\n";
   for (const ReducedColumn& column : reduced_columns()) {
-    out << column.name << ',' << (*column.unit == 0 ? "1" : column.unit) << ','
-        << quoted(column.meaning) << '\n';
+    out << column.name() << ',' << column.description.units << ','
+        << quoted(std::string(column.description.description)) << '\n';
   }
   if (!out) throw std::runtime_error(fmt::format("{}: write failed", path));
 }

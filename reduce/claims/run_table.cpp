@@ -14,6 +14,7 @@
 #include "reduce/claims/csv_table.hpp"
 #include "reduce/reduced_columns.hpp"
 #include "store/store_identity.hpp"
+#include "store/store_layout.hpp"
 
 namespace orowan::reduce::claims {
 
@@ -81,7 +82,7 @@ std::vector<RunRow> rows_of_store(const std::string& path, const std::string& la
   const hdf5::ErrorStackSilencer silencer;
   const hdf5::File file =
       hdf5::File::open(path, hdf5::File::Mode::read_only, hdf5::serial_file_access(false));
-  constexpr const char* reduced = "/results/reduced";
+  const char* reduced = store_layout::reduced;
   if (!hdf5::exists(file, reduced))
     throw std::runtime_error(
         fmt::format("{}: the store has no reduced table ({}): run `orowan reduce {}` first", path,
@@ -90,27 +91,28 @@ std::vector<RunRow> rows_of_store(const std::string& path, const std::string& la
   std::map<std::string, std::vector<std::string>> columns;
   std::size_t row_count = 0;
   for (const ReducedColumn& column : reduced_columns()) {
-    if (!hdf5::exists(group, column.name)) continue;
+    const std::string name = column.name();
+    if (!hdf5::exists(group, name)) continue;
     std::vector<std::string> texts;
-    std::visit(
-        [&](auto member) {
-          using Field = std::remove_reference_t<decltype(std::declval<ReducedRun>().*member)>;
-          if constexpr (std::is_same_v<Field, std::string>) {
-            texts = hdf5::Dataset::open(group, column.name).read_strings();
-          } else if constexpr (std::is_same_v<Field, bool>) {
-            for (const std::int8_t value : hdf5::read_vector<std::int8_t>(group, column.name))
-              texts.push_back(value ? "1" : "0");
-          } else if constexpr (std::is_same_v<Field, std::int64_t>) {
-            for (const std::int64_t value : hdf5::read_vector<std::int64_t>(group, column.name))
-              texts.push_back(std::to_string(value));
-          } else {
-            for (const double value : hdf5::read_vector<double>(group, column.name))
-              texts.push_back(std::isnan(value) ? "" : fmt::format("{:.17g}", value));
-          }
-        },
-        column.member);
+    switch (column.description.type) {
+      case store_schema::Type::string:
+        texts = hdf5::Dataset::open(group, name).read_strings();
+        break;
+      case store_schema::Type::int8:
+        for (const std::int8_t value : hdf5::read_vector<std::int8_t>(group, name))
+          texts.push_back(value ? "1" : "0");
+        break;
+      case store_schema::Type::int64:
+        for (const std::int64_t value : hdf5::read_vector<std::int64_t>(group, name))
+          texts.push_back(std::to_string(value));
+        break;
+      case store_schema::Type::float64:
+        for (const double value : hdf5::read_vector<double>(group, name))
+          texts.push_back(std::isnan(value) ? "" : fmt::format("{:.17g}", value));
+        break;
+    }
     row_count = texts.size();
-    columns[column.name] = std::move(texts);
+    columns[name] = std::move(texts);
   }
   std::vector<RunRow> rows;
   for (std::size_t row = 0; row < row_count; ++row) {

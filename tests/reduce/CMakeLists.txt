@@ -123,3 +123,12 @@ set_tests_properties(reduce_demo_command PROPERTIES LABELS reduce
                      FIXTURES_REQUIRED reduce_demo_store FIXTURES_SETUP reduce_demo_files)
 set_tests_properties(reduce_demo_figures_exist PROPERTIES LABELS reduce
                      FIXTURES_REQUIRED reduce_demo_files)
+
+# docs/reduce.md holds exactly the column list generated from reduce/reduced_columns.cpp
+# (`reduced_columns_doc --write docs/reduce.md` updates it), as docs/store.md the schema's.
+add_executable(reduced_columns_doc reduced_columns_doc.cpp)
+target_link_libraries(reduced_columns_doc PRIVATE orowan_reduce)
+target_include_directories(reduced_columns_doc PRIVATE ${PROJECT_SOURCE_DIR})
+add_test(NAME reduced_columns_doc_current
+         COMMAND reduced_columns_doc --check ${PROJECT_SOURCE_DIR}/docs/reduce.md)
+set_tests_properties(reduced_columns_doc_current PROPERTIES LABELS "reduce;docs")

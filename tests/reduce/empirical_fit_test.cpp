@@ -132,9 +132,9 @@ ReducedRun plateau_run(double rate, double friction, double mu_b, double error, 
   run.restitution = 0.4;
   run.shear_rate = rate;
   run.friction = friction;
-  run.mu_b = mu_b;
-  run.mu_b_error = error;
-  run.mu_b_error_reliable = true;
+  run.mu_b.mean = mu_b;
+  run.mu_b.error = error;
+  run.mu_b.reliable = true;
   run.single_dislocation = single;
   // As fit_reduced_runs marks it: a valid run, in the regime when it has one dislocation.
   run.numerically_valid = run.fit_candidate = true;

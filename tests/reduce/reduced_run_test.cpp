@@ -49,9 +49,9 @@ TEST(ReducedRun, DerivedQuantitiesFollowTheirDefinitions) {
   const kernel::Material material;  // rho = 1000, d = 1e-3
   const ReducedRun reduced =
       reduce_run(constructed_run(0.05), constant_series(2000.0, 0.03, 20.0), material, {});
-  EXPECT_NEAR(reduced.mu_b, 0.03, 1e-12);
-  EXPECT_NEAR(reduced.mu_b_error, 0.0, 1e-12);
-  EXPECT_NEAR(reduced.sigma_yy, 2000.0, 1e-9);
+  EXPECT_NEAR(reduced.mu_b.mean, 0.03, 1e-12);
+  EXPECT_NEAR(reduced.mu_b.error, 0.0, 1e-12);
+  EXPECT_NEAR(reduced.sigma_yy.mean, 2000.0, 1e-9);
   EXPECT_NEAR(reduced.inertial_number, 0.5e-3 / std::sqrt(2.0), 1e-15);
   EXPECT_NEAR(reduced.velocity_ratio, 0.05, 1e-15);
   EXPECT_DOUBLE_EQ(reduced.kappa, kernel::tsuji_kappa(0.4));
@@ -86,7 +86,7 @@ TEST(ReducedRun, UnconfinedRunHasNoFriction) {
   const kernel::Material material;
   const ReducedRun reduced =
       reduce_run(constructed_run(0.05), constant_series(-10.0, 0.01, 1.0), material, {});
-  EXPECT_TRUE(std::isnan(reduced.mu_b));
+  EXPECT_TRUE(std::isnan(reduced.mu_b.mean));
   EXPECT_TRUE(std::isnan(reduced.inertial_number));
   EXPECT_FALSE(reduced.single_dislocation);
 }

@@ -17,9 +17,10 @@
 #include "hdf5/file.hpp"
 #include "hdf5/object.hpp"
 #include "hdf5/property_list.hpp"
+#include "reduce/reduced_columns.hpp"
 #include "reduce/reduction.hpp"
-#include "tests/stats/ar1.hpp"
 #include "tests/reduce/synthetic_store.hpp"
+#include "tests/stats/ar1.hpp"
 
 namespace orowan::reduce {
 namespace {
@@ -137,20 +138,20 @@ TEST_F(StoreReduction, SteadyMeansAndErrorsMatchTheKnownSeries) {
     const double se_mu =
         ar1_mean_standard_error(window, phi_stress, shear_noise_sd(k)) / pressure(k);
     const double se_deficit = ar1_mean_standard_error(window, phi_deficit, deficit_sd);
-    EXPECT_NEAR(r.sigma_yy, pressure(k), 4.0 * se_yy);
-    EXPECT_NEAR(r.sigma_yy_error / se_yy, 1.0, 0.45);
-    EXPECT_NEAR(r.mu_b, friction_truth(k), 4.0 * se_mu);
-    EXPECT_NEAR(r.mu_b_error / se_mu, 1.0, 0.45);
-    EXPECT_NEAR(r.coordination_deficit, deficit_truth(k), 4.0 * se_deficit);
-    EXPECT_NEAR(r.coordination_deficit_error / se_deficit, 1.0, 0.45);
-    EXPECT_TRUE(r.mu_b_error_reliable);
+    EXPECT_NEAR(r.sigma_yy.mean, pressure(k), 4.0 * se_yy);
+    EXPECT_NEAR(r.sigma_yy.error / se_yy, 1.0, 0.45);
+    EXPECT_NEAR(r.mu_b.mean, friction_truth(k), 4.0 * se_mu);
+    EXPECT_NEAR(r.mu_b.error / se_mu, 1.0, 0.45);
+    EXPECT_NEAR(r.coordination_deficit.mean, deficit_truth(k), 4.0 * se_deficit);
+    EXPECT_NEAR(r.coordination_deficit.error / se_deficit, 1.0, 0.45);
+    EXPECT_TRUE(r.mu_b.reliable);
     EXPECT_TRUE(r.errors_reliable);
-    EXPECT_GE(r.mu_b_block_size, 64);  // tau_int = 9.5 records: the plateau, not the rise
+    EXPECT_GE(r.mu_b.block_size, 64u);  // tau_int = 9.5 records: the plateau, not the rise
     // I = shear_rate d / sqrt(P/rho) with its propagated error I dP/(2P).
     const double inertial = r.shear_rate * 1e-3 / std::sqrt(pressure(k) / 1000.0);
     EXPECT_NEAR(r.inertial_number, inertial, 4.0 * inertial * se_yy / (2.0 * pressure(k)));
-    EXPECT_NEAR(r.inertial_number_error, r.inertial_number * r.sigma_yy_error / (2 * r.sigma_yy),
-                1e-15);
+    EXPECT_NEAR(r.inertial_number_error,
+                r.inertial_number * r.sigma_yy.error / (2 * r.sigma_yy.mean), 1e-15);
   }
 }
 
@@ -159,7 +160,7 @@ TEST_F(StoreReduction, ShortSeriesIsFlagged) {
   EXPECT_EQ(r.records, static_cast<std::int64_t>(short_records));
   EXPECT_EQ(r.window_records, 8);
   EXPECT_FALSE(r.errors_reliable);
-  EXPECT_FALSE(r.mu_b_error_reliable);
+  EXPECT_FALSE(r.mu_b.reliable);
 }
 
 // v_d/v_s and kappa come from the run table; the run table's v_d over v_s is the ratio.
@@ -189,13 +190,44 @@ TEST_F(StoreReduction, ReducedTableIsWrittenBackIntoTheStore) {
   ASSERT_EQ(mu_b.size(), reduction_->runs.size());
   ASSERT_EQ(ids.size(), reduction_->runs.size());
   for (std::size_t i = 0; i < mu_b.size(); ++i) {
-    EXPECT_EQ(mu_b[i], reduction_->runs[i].mu_b);
+    EXPECT_EQ(mu_b[i], reduction_->runs[i].mu_b.mean);
     EXPECT_EQ(single[i] != 0, reduction_->runs[i].single_dislocation);
     EXPECT_EQ(ids[i], reduction_->runs[i].id);
   }
   EXPECT_EQ(hdf5::read_real_attribute(reduced, "window_fraction"), 0.2);
   EXPECT_EQ(hdf5::read_real_attribute(reduced, "regime_threshold"), 0.5);
-  EXPECT_EQ(hdf5::read_string_attribute(hdf5::Dataset::open(reduced, "sigma_yy"), "unit"), "Pa");
+  // The store's labels (store_schema.hpp) and the table's first ones (unit, meaning).
+  const hdf5::Dataset sigma_yy = hdf5::Dataset::open(reduced, "sigma_yy");
+  EXPECT_EQ(hdf5::read_string_attribute(sigma_yy, "units"), "Pa");
+  EXPECT_EQ(hdf5::read_string_attribute(sigma_yy, "unit"), "Pa");
+  EXPECT_EQ(hdf5::read_string_attribute(sigma_yy, "description"),
+            hdf5::read_string_attribute(sigma_yy, "meaning"));
+  const hdf5::Dataset records = hdf5::Dataset::open(reduced, "records");
+  EXPECT_EQ(hdf5::read_string_attribute(records, "units"), "1");
+  EXPECT_EQ(hdf5::read_string_attribute(records, "unit"), "");
+  EXPECT_FALSE(hdf5::read_string_attribute(records, "long_name").empty());
+}
+
+// Every column's store type is the type of its cells (flags as int8).
+TEST(ReducedColumns, TypesMatchTheCells) {
+  const ReducedRun run;
+  for (const ReducedColumn& column : reduced_columns()) {
+    const ReducedCell cell = column.cell(run);
+    switch (column.description.type) {
+      case store_schema::Type::string:
+        EXPECT_TRUE(std::holds_alternative<std::string>(cell)) << column.name();
+        break;
+      case store_schema::Type::int8:
+        EXPECT_TRUE(std::holds_alternative<bool>(cell)) << column.name();
+        break;
+      case store_schema::Type::int64:
+        EXPECT_TRUE(std::holds_alternative<std::int64_t>(cell)) << column.name();
+        break;
+      case store_schema::Type::float64:
+        EXPECT_TRUE(std::holds_alternative<double>(cell)) << column.name();
+        break;
+    }
+  }
 }
 
 // CSV: a header of the column names, one line per run; numbers round-trip exactly.
@@ -216,7 +248,8 @@ TEST_F(StoreReduction, CsvHoldsTheSameTable) {
     std::stringstream stream(line);
     for (std::string field; std::getline(stream, field, ',');) fields.push_back(field);
     ASSERT_EQ(fields.size(), names.size());
-    EXPECT_EQ(std::stod(fields[static_cast<std::size_t>(mu_column)]), reduction_->runs[lines].mu_b);
+    EXPECT_EQ(std::stod(fields[static_cast<std::size_t>(mu_column)]),
+              reduction_->runs[lines].mu_b.mean);
   }
   EXPECT_EQ(lines, reduction_->runs.size());
   std::filesystem::remove(csv);
