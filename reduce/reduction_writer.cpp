@@ -56,16 +56,16 @@ void write_column(const hdf5::Group& group, const ReducedColumn& column,
       break;
   }
   const hdf5::Dataset dataset = hdf5::Dataset::open(group, name);
-  // The store's labels (store/store_schema.hpp), as on every dataset of the store.
-  const store_schema::Dataset& description = column.description;
-  hdf5::write_attribute(dataset, "units", std::string(description.units));
-  hdf5::write_attribute(dataset, "long_name", std::string(description.long_name));
-  hdf5::write_attribute(dataset, "description", std::string(description.description));
   // The table's first labels, kept for the readers written against them: `unit` ("" for
-  // dimensionless) and `meaning`.
+  // dimensionless) and `meaning`; then the store's (store/store_schema.hpp), as on every
+  // dataset of the store.
+  const store_schema::Dataset& description = column.description;
   const std::string unit = description.units == "1" ? "" : std::string(description.units);
   hdf5::write_attribute(dataset, "unit", unit);
   hdf5::write_attribute(dataset, "meaning", std::string(description.description));
+  hdf5::write_attribute(dataset, "units", std::string(description.units));
+  hdf5::write_attribute(dataset, "long_name", std::string(description.long_name));
+  hdf5::write_attribute(dataset, "description", std::string(description.description));
 }
 
 void write_fit_attributes(const hdf5::Group& group, const Reduction& reduction) {
