@@ -164,7 +164,7 @@ std::vector<std::string> member_names(const hdf5::File& file, const char* group)
 
 // The recorded series of the checkpoint. A column the file lacks (a checkpoint written before
 // that observable was recorded) reads as NaN, i.e. not measured, as the reducer reads a store
-// without it; every column has the records of the step column.
+// without it, with as many records as the columns the file holds.
 RecordedSeries read_series(const hdf5::File& file) {
   RecordedSeries series;
   std::vector<bool> present(observable_count);
