@@ -9,7 +9,8 @@
     frames = store.snapshots(run_id) # a shear run's snapshots, dims (snapshot, particle)
 
 Needs h5py, numpy and pandas (Debian: python3-h5py python3-pandas); to_xarray and snapshots need xarray
-(python3-xarray).
+(python3-xarray). The study's figures: orowan.figures (`python3 -m orowan.figures STORE --out DIR`,
+matplotlib).
 """
 from orowan.store import Store, open_store
 

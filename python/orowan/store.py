@@ -14,6 +14,12 @@ MATERIAL = ("density", "diameter", "youngs_modulus", "poisson_ratio")
 MATERIAL_UNITS = {"density": "kg/m^3", "diameter": "m", "youngs_modulus": "Pa",
                   "poisson_ratio": "1"}
 SHEAR = "shear"  # /results/runs/kind of a shear run ("relaxation" the other)
+# The kernel's link distance of the dislocation core over the lattice spacing b = (1 - alpha) d
+# (kernel/dislocation_core.hpp, core_link_distance_over_b; used in kernel/simulation.cpp): two
+# defect particles closer than 1.5 b belong to one cluster. Stores record it as the /campaign
+# attribute CORE_LINK_ATTRIBUTE; the kernel's value stands in for it in stores written before.
+CORE_LINK_ATTRIBUTE = "core_link_distance_over_b"
+KERNEL_CORE_LINK_DISTANCE_OVER_B = 1.5
 NOT_RECORDED = -1  # a count's value past a run's last record in to_xarray (NaN in the store)
 
 
@@ -58,6 +64,13 @@ class Store:
             return None
         return read_table(self.file["results/reduced"], index_name="row")
 
+    def reduced_attributes(self):
+        """The attributes of /results/reduced (the fits, collapse measures and settings of
+        `orowan reduce`, docs/reduce.md) as a dict of numbers and strings; {} if absent."""
+        if "results/reduced" not in self.file:
+            return {}
+        return {name: plain(value) for name, value in self.file["results/reduced"].attrs.items()}
+
     @property
     def relaxation_count(self):
         return int(np.sum(self.runs()["kind"].to_numpy() != SHEAR))
@@ -90,12 +103,14 @@ class Store:
         """Names of the recorded observables (2-D datasets of /results/series)."""
         return [name for name, data in self.file["results/series"].items() if data.ndim == 2]
 
-    def series(self, run):
-        """One shear run's records (its series_length rows) as a DataFrame indexed by record."""
+    def series(self, run, names=None):
+        """One shear run's records (its series_length rows) as a DataFrame indexed by record:
+        every observable, or only those in `names`."""
         shear_row = self.shear_row(run)
         length = int(self.runs()["series_length"].iloc[self.run_row(run)])
         group = self.file["results/series"]
-        datasets = {name: group[name] for name in self.observables()}
+        datasets = {name: group[name] for name in (self.observables() if names is None
+                                                    else names)}
         frame = pd.DataFrame({name: data[shear_row, :length] for name, data in datasets.items()})
         for name in COUNTS:
             if name in frame:
@@ -213,7 +228,19 @@ class Store:
         """The time step and protocol: time_step_max [s], time_step_policy, time_step_safety,
         relaxation_steps, shear_steps, record_interval, checkpoint_interval, adaptive_* ..."""
         return {name: value for name, value in self._campaign_attributes().items()
-                if name not in MATERIAL}
+                if name not in MATERIAL and name != CORE_LINK_ATTRIBUTE}
+
+    @property
+    def core_link_distance_over_b(self):
+        """The dislocation core's link distance over b the kernel used (CORE_LINK_ATTRIBUTE
+        above): the /campaign attribute, or the kernel's 1.5 in a store without it."""
+        value = self._campaign_attributes().get(CORE_LINK_ATTRIBUTE)
+        return KERNEL_CORE_LINK_DISTANCE_OVER_B if value is None else float(value)
+
+    def core_link_distance(self, run):
+        """The link distance of the dislocation core in `run` [m]: core_link_distance_over_b
+        times the run's lattice spacing b = (1 - alpha) d (the kernel's definition)."""
+        return self.core_link_distance_over_b * float(self.runs()["b"].iloc[self.run_row(run)])
 
     @property
     def campaign_yaml(self):
