@@ -46,6 +46,9 @@ inline constexpr const char* relaxation_steps = "relaxation_steps";
 inline constexpr const char* shear_steps = "shear_steps";
 inline constexpr const char* record_interval = "record_interval";
 inline constexpr const char* checkpoint_interval = "checkpoint_interval";
+// The dislocation core's link distance over b = (1 - alpha) d (float64): the kernel's
+// core_link_distance_over_b (kernel/dislocation_core.hpp), for readers that find the core again.
+inline constexpr const char* core_link_distance_over_b = "core_link_distance_over_b";
 // Present only for an adaptive campaign.
 inline constexpr const char* target_relative_error = "adaptive_target_relative_error";
 inline constexpr const char* min_strain = "adaptive_min_strain";

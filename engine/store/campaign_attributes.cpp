@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <string>
 
+#include "kernel/dislocation_core.hpp"
 #include "store/store_layout.hpp"
 
 namespace orowan::engine {
@@ -39,6 +40,9 @@ void write_campaign_attributes(const hdf5::Object& group, const Campaign& campai
     hdf5::write_attribute(group, attribute::snapshot_interval,
                           std::int64_t{*protocol.snapshot_interval});
   }
+  // Not a campaign setting: the kernel's definition of the core, for readers that find it again.
+  hdf5::write_attribute(group, attribute::core_link_distance_over_b,
+                        kernel::core_link_distance_over_b);
 }
 
 }  // namespace orowan::engine
