@@ -16,7 +16,7 @@
 #include "engine/campaign/campaign.hpp"
 #include "engine/store/lock_file.hpp"
 #include "hdf5/error.hpp"
-#include "reduce/figure_script.hpp"
+#include "reduce/figure_module.hpp"
 #include "reduce/reduction.hpp"
 #include "reduce/reduction_report.hpp"
 #include "store/store_identity.hpp"

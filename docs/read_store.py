@@ -34,7 +34,7 @@ def main():
             return
         run = runs[runs["id"] == sys.argv[2]].iloc[0]
         print("status", run["status"], "reason", run["failure_reason"] or "-")
-        if run["kind"] == "shear":  # a shear run: its records and final state
+        if run["kind"] == orowan.store.SHEAR:  # a shear run: its records and final state
             series = store.series(run["id"])
             last = series.iloc[len(series) * 4 // 5:]  # the final 20% of the records
             units = series.attrs["units"]  # empty for a store written before the labels

@@ -1,5 +1,5 @@
-# The reducer: steady values, errors, fits and collapse measures from a store, and the figure
-# script it runs (figures/orowan_figures.py).
+# The reducer: steady values, errors, fits and collapse measures from a store; and the figures,
+# which it has the Python module orowan.figures (python/, installed with the package) draw.
 file(GLOB OROWAN_REDUCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(orowan_reduce ${OROWAN_REDUCE_SOURCES})
 target_include_directories(orowan_reduce PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
@@ -17,9 +17,10 @@ if(EXISTS /usr/bin/python3)
 else()
   find_program(OROWAN_PYTHON_DEFAULT NAMES python3)
 endif()
-set(OROWAN_PYTHON "${OROWAN_PYTHON_DEFAULT}" CACHE FILEPATH "Python with matplotlib, h5py and numpy")
-set(OROWAN_FIGURE_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/figures/orowan_figures.py)
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/figure_script.cpp PROPERTIES
-  COMPILE_DEFINITIONS "OROWAN_PYTHON=\"${OROWAN_PYTHON}\";OROWAN_FIGURE_SCRIPT_SOURCE=\"${OROWAN_FIGURE_SCRIPT}\"")
-install(PROGRAMS ${OROWAN_FIGURE_SCRIPT} DESTINATION share/orowan)
+set(OROWAN_PYTHON "${OROWAN_PYTHON_DEFAULT}" CACHE FILEPATH
+    "Python with matplotlib, h5py, numpy and pandas")
+# The source tree's Python package, for a build that is not installed (an installed orowan
+# finds it in share/orowan/python, installed by the top-level CMakeLists.txt).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/figure_module.cpp PROPERTIES
+  COMPILE_DEFINITIONS "OROWAN_PYTHON=\"${OROWAN_PYTHON}\";OROWAN_PYTHON_PACKAGE_SOURCE=\"${PROJECT_SOURCE_DIR}/python\"")
 add_subdirectory(claims)   # the claims tool (reduce/claims/), above the reducer

@@ -1,26 +1,31 @@
 #pragma once
-// The figure script (reduce/figures/orowan_figures.py, matplotlib + h5py) and the Python that
-// runs it.
+// The figures (the Python module orowan.figures of python/orowan, on the reader orowan.Store;
+// matplotlib) and the Python that draws them: `python -m orowan.figures STORE --out DIRECTORY`
+// with the package's folder first on PYTHONPATH.
 //
-// Script: $OROWAN_FIGURE_SCRIPT if set, else <executable dir>/../share/orowan/orowan_figures.py
-// (an installed orowan), else the source tree's copy configured in by CMake.
+// Package: $OROWAN_PYTHON_PACKAGE if set (a folder holding orowan/), else
+// <executable dir>/../share/orowan/python (an installed orowan), else the source tree's python/
+// configured in by CMake.
 // Python:  $OROWAN_PYTHON if set, else the interpreter CMake configured (OROWAN_PYTHON, default
-// /usr/bin/python3: Debian's python3-matplotlib/python3-h5py/python3-numpy are for it).
+// /usr/bin/python3: Debian's python3-matplotlib/-h5py/-numpy/-pandas are for it).
 
 #include <string>
 
 namespace orowan::reduce {
 
+inline constexpr const char* figure_module = "orowan.figures";
+
 struct FigureTools {
   std::string python;
-  std::string script;
+  std::string package;  // the folder holding orowan/ (put first on PYTHONPATH)
 };
 
-// Throws std::runtime_error with what to install or set if no script or Python is found, or if
-// the Python lacks matplotlib, h5py or numpy.
+// Throws std::runtime_error with what to install or set if no package or Python is found, or
+// if the Python lacks matplotlib, h5py, numpy or pandas.
 FigureTools find_figure_tools();
 
-// Runs `python script STORE --out DIRECTORY` and waits; throws std::runtime_error if it fails.
+// Runs `python -m orowan.figures STORE --out DIRECTORY` and waits; throws std::runtime_error if
+// it fails.
 void make_figures(const FigureTools& tools, const std::string& store_path,
                   const std::string& directory);
 

@@ -1,8 +1,9 @@
 # Python tests (label `python`): the store's labels and dimension scales, the orowan Python
-# reader (python/orowan) and `orowan export`, on a real store of the tiny campaign made by the
-# fixture python_tiny_store (mpirun, 2 ranks, then `orowan reduce`); snapshots on a store of
-# snapshots.yaml made by the fixture python_snapshot_store. Run by /usr/bin/python3
-# with h5py, pandas, xarray and ASE (scripts/setup installs them).
+# reader (python/orowan), its figures module (orowan.figures) and `orowan export`, on a real
+# store of the tiny campaign made by the fixture python_tiny_store (mpirun, 2 ranks, then
+# `orowan reduce`); snapshots on a store of snapshots.yaml made by the fixture
+# python_snapshot_store. Run by /usr/bin/python3 with h5py, pandas, xarray, matplotlib and ASE
+# (scripts/setup installs them).
 set(python_store_directory ${CMAKE_CURRENT_BINARY_DIR}/tiny_store)
 set(python_store ${python_store_directory}/tiny.h5)
 string(REPLACE ";" " " python_mpiexec_flags "${OROWAN_MPIEXEC_FLAGS}")
@@ -31,7 +32,7 @@ add_test(NAME python_snapshots
 set_tests_properties(python_snapshots PROPERTIES LABELS "python" TIMEOUT 300
                      FIXTURES_REQUIRED "python_snapshot_store;python_tiny_store")
 
-foreach(test store_labels reader export)
+foreach(test store_labels reader export figures)
   add_test(NAME python_${test}
            COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR}/python
                    OROWAN_TEST_STORE=${python_store} OROWAN=$<TARGET_FILE:orowan>

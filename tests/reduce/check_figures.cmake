@@ -1,5 +1,5 @@
-# Every figure `orowan reduce` promises (reduce/figures/orowan_figures.py, docs/reduce.md) exists
-# in PNG and PDF and is non-empty, and the CSV table has a header and rows.
+# Every figure `orowan reduce` promises (python/orowan/figures/catalogue.py, docs/reduce.md)
+# exists in PNG and PDF and is non-empty, and the CSV table has a header and rows.
 # Usage: cmake -DDIRECTORY=dir -DCSV=file [-DEMPTY_TABLE=ON] -P check_figures.cmake
 # (EMPTY_TABLE: the CSV is expected to hold the header only).
 set(figures
