@@ -2,6 +2,8 @@
 // Constants of one contact law instance, derived once per run from the material, the nominal
 // restitution e, the particle friction mu_p and the time step.
 
+#include <cmath>
+
 #include "material.hpp"
 #include "tsuji_damping.hpp"
 
@@ -27,6 +29,13 @@ inline ContactConstants make_contact_constants(const Material& material, double 
   constants.friction = friction;
   constants.time_step = time_step;
   return constants;
+}
+
+// The Tsuji damping coefficient at overlap xi, eta = kappa(e) sqrt(m_eff k_n) xi^{1/4} [kg/s]
+// (sqrt_overlap = sqrt(xi)): the one definition, of the normal damping and of the tangential
+// one, which LAMMPS `tangential mindlin NULL 1.0` sets equal to it.
+inline double tsuji_damping(const ContactConstants& c, double sqrt_overlap) {
+  return c.damping_prefactor * std::sqrt(sqrt_overlap);
 }
 
 }  // namespace orowan::kernel

@@ -1,17 +1,28 @@
 #pragma once
 // The interface every contact law has: what the pair loop (pair_loop.hpp) hands to a law for one
-// pair and what the law returns, so that one loop and one set of tests serve every law.
+// pair and what the law returns, so that one loop and one set of tests serve every law. The
+// concept `ContactLaw` below states it; the pair loop's templates require it.
 //
 // A law is a small struct (an "evaluator" in HOOMD-blue's sense) with
 //   static constexpr bool needs_history;   // keeps a tangential displacement per pair
 //   static constexpr bool needs_rotation;  // reads spins, exerts torques
 //   ContactConstants constants;            // contact_constants.hpp
 //   PairOutput evaluate(const PairInput&, bool update_history) const;
+//   double elastic_energy(double overlap) const;  // potential of its normal elastic force [J]
 // A law without `needs_rotation` is handed spin_sum = 0 and returns torque = 0; one without
 // `needs_history` ignores the history slot and returns h = 0. `update_history` is false only for
 // the first evaluation of a run (LAMMPS `setup`, see hertz_mindlin_tsuji.hpp). A law whose
 // evaluation is split into stages for speed (hertz_mindlin_tsuji.hpp) runs them in the loop;
-// `evaluate` runs the same stages on one pair, with the same rounding.
+// `evaluate` runs the same stages on one pair, with the same rounding. A law with history is
+// staged (`StagedContactLaw`): the pair loop runs its stages and sums its spring energy.
+
+#include <concepts>
+#include <cstddef>
+#include <type_traits>
+
+#include "contact_constants.hpp"
+#include "isa_namespace.hpp"
+#include "stage_columns.hpp"
 
 namespace orowan::kernel {
 
@@ -39,5 +50,32 @@ struct PairOutput {
   double damping_force = 0.0;             // Tsuji -eta (v_i - v_j).n [N]
   double elastic_energy = 0.0;            // its potential U_n = (2/5) k_n xi^{5/2} [J]
 };
+
+OROWAN_KERNEL_ISA_BEGIN
+
+// What the pair loop asks of a law with history: the two stages (contact, then tangential)
+// over the columns of a block of pairs, the column count, and the energy of its spring.
+template <class Law>
+concept StagedContactLaw = requires(const Law law, const PairInput input,
+                                    const StageColumns<1> columns, std::size_t row, double h) {
+  { Law::column_count } -> std::convertible_to<std::size_t>;
+  law.template contact<false>(input, columns, row);
+  law.template contact<true>(input, columns, row);
+  { law.template tangential<true, false>(columns, row, h, h) } -> std::same_as<PairOutput>;
+  { law.template tangential<false, true>(columns, row, h, h) } -> std::same_as<PairOutput>;
+  { Law::history_energy(law.constants, h, h, h) } -> std::same_as<double>;
+};
+
+template <class Law>
+concept ContactLaw = requires(const Law law, const PairInput input, double overlap) {
+  typename std::bool_constant<Law::needs_history>;  // compile-time flags
+  typename std::bool_constant<Law::needs_rotation>;
+  { law.constants } -> std::convertible_to<const ContactConstants&>;
+  { law.evaluate(input, true) } -> std::same_as<PairOutput>;
+  { law.elastic_energy(overlap) } -> std::same_as<double>;
+  requires !Law::needs_history || StagedContactLaw<Law>;
+};
+
+OROWAN_KERNEL_ISA_END
 
 }  // namespace orowan::kernel

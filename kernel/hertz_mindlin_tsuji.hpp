@@ -185,6 +185,11 @@ struct HertzMindlinTsuji {
     return out;
   }
 
+  // The potential of the normal elastic force at overlap xi (0 off contact) [J].
+  double elastic_energy(double overlap) const {
+    return hertz_elastic_energy(constants.normal_stiffness, overlap);
+  }
+
   // The whole law for one pair: both stages in a row.
   PairOutput evaluate(const PairInput& k, bool update_history) const {
     double values[column_count];
@@ -198,6 +203,8 @@ struct HertzMindlinTsuji {
     return out;
   }
 };
+
+static_assert(ContactLaw<HertzMindlinTsuji>);
 
 OROWAN_KERNEL_ISA_END
 }  // namespace orowan::kernel

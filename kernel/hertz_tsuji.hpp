@@ -52,7 +52,7 @@ inline NormalContact hertz_tsuji_normal(const ContactConstants& c, const PairInp
   n.ny = k.dy * inverse_r;
   n.overlap = c.diameter - r;
   n.sqrt_overlap = std::sqrt(n.overlap);
-  n.damping = c.damping_prefactor * std::sqrt(n.sqrt_overlap);
+  n.damping = tsuji_damping(c, n.sqrt_overlap);
   n.normal_velocity = k.dvx * n.nx + k.dvy * n.ny;
   n.elastic_force = hertz_elastic_force(c.normal_stiffness, n.overlap, n.sqrt_overlap);
   n.force = n.elastic_force - n.damping * n.normal_velocity;
@@ -82,7 +82,14 @@ struct HertzTsuji {
   PairOutput evaluate(const PairInput& k, bool /*update_history*/ = true) const {
     return normal_contact_output(constants, hertz_tsuji_normal(constants, k));
   }
+
+  // The potential of the elastic force at overlap xi (0 off contact) [J].
+  double elastic_energy(double overlap) const {
+    return hertz_elastic_energy(constants.normal_stiffness, overlap);
+  }
 };
+
+static_assert(ContactLaw<HertzTsuji>);
 
 OROWAN_KERNEL_ISA_END
 }  // namespace orowan::kernel

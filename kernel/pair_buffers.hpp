@@ -19,7 +19,7 @@ struct HalfKick;
 struct PairSums {
   double virial_xx = 0.0, virial_yy = 0.0, virial_xy = 0.0, virial_yx = 0.0;  // sum w r_a F_b [J]
   double mobile_contacts = 0.0;  // sum over touching pairs of their mobile members
-  double elastic_energy = 0.0;   // sum (2/5) k_n xi^{5/2} over touching pairs [J]
+  double elastic_energy = 0.0;   // sum of the law's elastic energy over touching pairs [J]
   double max_overlap = 0.0;      // [m]
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 // The one generic pair loop: owns the memory traffic, hands each listed pair to a contact law
-// (an "evaluator" in HOOMD-blue's sense: a small struct with `evaluate` and capability flags)
+// (an "evaluator" in HOOMD-blue's sense: a small struct with `evaluate` and capability flags,
+// the concept ContactLaw of contact_law.hpp)
 // and accumulates forces, torques and, on recording steps only, the virial and contact count.
 //
 // It works in the list's run order (neighbor_list.hpp): along a run the two members of the
@@ -10,7 +11,8 @@
 //      evaluated in its stages (contact, then tangential), one pass each over a block of pairs;
 //   2. per run (SIMD): add the pair forces to the first members, subtract them from the second
 //      (and the torques to both); then velocity Verlet's final half kick if asked for;
-//   3. on recording steps (SIMD): virial, contact count, elastic energy, largest overlap;
+//   3. on recording steps (SIMD): virial, contact count, the law's elastic energy, largest
+//      overlap;
 //   4. in the energy mode (steps of the energy balance only, a template flag compiled out of
 //      the other steps): the force split of contact_force_split.hpp, from the normal parts
 //      pass 1 then also keeps per pair.
@@ -27,7 +29,6 @@
 #include "contact_constants.hpp"
 #include "contact_force_split.hpp"
 #include "contact_law.hpp"
-#include "hertz_tsuji.hpp"
 #include "isa_namespace.hpp"
 #include "neighbor_list.hpp"
 #include "pair_buffers.hpp"
@@ -67,7 +68,7 @@ struct PairEnergyParts {
 
 // Pass 1 (a one-stage law) or its first stage (a staged law, into the columns from row
 // `row`) for the pairs offset .. offset + count - 1 of `run`.
-template <class Law, bool Record, bool Energy>
+template <ContactLaw Law, bool Record, bool Energy>
 void evaluate_run(const Law law, const NeighborList::Run& run, std::size_t offset,
                   std::size_t count, std::size_t row, const Particles& particles,
                   PairScratch& scratch) {
@@ -118,7 +119,7 @@ void evaluate_run(const Law law, const NeighborList::Run& run, std::size_t offse
 
 // The second stage of a staged law for the pairs q0 .. q0 + count - 1 (run order), from the
 // columns.
-template <class Law, bool Record, bool UpdateHistory, bool Energy>
+template <ContactLaw Law, bool Record, bool UpdateHistory, bool Energy>
 void evaluate_second_stage(const Law law, std::size_t q0, std::size_t count,
                            TangentialHistory& history, PairScratch& scratch) {
   double* const pair_fx = scratch.fx.data() + q0;
@@ -141,7 +142,7 @@ void evaluate_second_stage(const Law law, std::size_t q0, std::size_t count,
   }
 }
 
-template <class Law, bool Record, bool UpdateHistory, bool Energy>
+template <ContactLaw Law, bool Record, bool UpdateHistory, bool Energy>
 void evaluate_pairs(const Law& law, const NeighborList& list, const Particles& particles,
                     TangentialHistory& history, PairScratch& scratch) {
   // (The loops below take the law by value: a local copy, which their stores cannot alias, so
@@ -224,9 +225,11 @@ void sum_pair_forces(const NeighborList& list, const PairScratch& scratch, Parti
   }
 }
 
-// Pass 3: the sums of a recording step, from the pair vectors and forces of pass 1.
-inline void sum_pair_observables(const NeighborList& list, const PairScratch& scratch,
-                                 double normal_stiffness, PairSums& sums) {
+// Pass 3: the sums of a recording step, from the pair vectors and forces of pass 1; the elastic
+// energy is the law's (taken by value, as in pass 1).
+template <ContactLaw Law>
+void sum_pair_observables(const Law law, const NeighborList& list, const PairScratch& scratch,
+                          PairSums& sums) {
   double virial_xx = 0.0, virial_yy = 0.0, virial_xy = 0.0, virial_yx = 0.0;
   double contacts = 0.0, elastic = 0.0, max_overlap = 0.0;
   for (const NeighborList::Run& run : list.runs) {
@@ -247,7 +250,7 @@ inline void sum_pair_observables(const NeighborList& list, const PairScratch& sc
       virial_yx += w * pair_dy[k] * pair_fx[k];
       const double touching = overlap > 0.0 ? 1.0 : 0.0;
       contacts += touching * 2.0 * w;
-      elastic += hertz_elastic_energy(normal_stiffness, overlap);
+      elastic += law.elastic_energy(overlap);
       max_overlap = std::max(max_overlap, overlap);
     }
   }
@@ -265,7 +268,7 @@ inline void sum_pair_observables(const NeighborList& list, const PairScratch& sc
 // block of pairs of a run: the energies, then the sums onto the first and the second members.
 constexpr std::size_t split_block = 256;
 
-template <class Law>
+template <ContactLaw Law>
 void sum_contact_force_split(const ContactConstants& c, const NeighborList& list,
                              const PairScratch& scratch, const Particles& p,
                              const TangentialHistory& history, ContactForceSplit& split) {
@@ -324,7 +327,7 @@ void sum_contact_force_split(const ContactConstants& c, const NeighborList& list
   }
 }
 
-template <class Law, bool Record, bool Energy>
+template <ContactLaw Law, bool Record, bool Energy>
 void compute_pair_forces(const Law& law, const NeighborList& list, Particles& particles,
                          TangentialHistory& history, bool update_history, PairScratch& scratch,
                          PairSums* sums, const HalfKick* kick, ContactForceSplit* split) {
@@ -334,7 +337,7 @@ void compute_pair_forces(const Law& law, const NeighborList& list, Particles& pa
     evaluate_pairs<Law, Record, false, Energy>(law, list, particles, history, scratch);
   }
   sum_pair_forces<Law::needs_rotation>(list, scratch, particles, kick);
-  if constexpr (Record) sum_pair_observables(list, scratch, law.constants.normal_stiffness, *sums);
+  if constexpr (Record) sum_pair_observables(law, list, scratch, *sums);
   if constexpr (Energy) {
     sum_contact_force_split<Law>(law.constants, list, scratch, particles, history, *split);
   }
@@ -346,7 +349,7 @@ void compute_pair_forces(const Law& law, const NeighborList& list, Particles& pa
 // run order, and the outputs asked for. `update_history` is false only for the first evaluation
 // of a run (LAMMPS `setup`), see hertz_mindlin_tsuji.hpp. Each combination of outputs is its own
 // instance of the loop, so the normal steps carry no code of the others.
-template <class Law>
+template <ContactLaw Law>
 void compute_pair_forces(const Law& law, const NeighborList& list, Particles& particles,
                          TangentialHistory& history, bool update_history, PairScratch& scratch,
                          const PairLoopOutputs& outputs = {}) {
@@ -372,7 +375,7 @@ void compute_pair_forces(const Law& law, const NeighborList& list, Particles& pa
 // with, `history` (run order) what that evaluation left. Pass 1 re-evaluates the normal parts
 // (on `updated`, a copy of the history the caller makes: nothing given changes), pass 4 splits
 // the forces held. Buffers sized by the caller, as above.
-template <class Law>
+template <ContactLaw Law>
 void measure_contact_force_split(const Law& law, const NeighborList& list,
                                  const Particles& particles, const TangentialHistory& history,
                                  TangentialHistory& updated, PairScratch& scratch,

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "contact_constants.hpp"
 #include "material.hpp"
 #include "tsuji_damping.hpp"
 
@@ -47,8 +48,8 @@ inline double max_stable_time_step(const Material& material, double alpha) {
 // blow up, but the spins ring at the time step and friction acts as if the contacts slipped:
 // mu_b is biased, by an amount and even in a direction that depend on the cell (mu_p, alpha
 // and the shear rate: measured in docs/time-step-audit.md). The damping grows as e falls and
-// with alpha, so the bound is lowest at e 0.2, alpha 0.09: 7.5e-6 s < the study's 8.9e-6 s. At e 0.4, alpha 0.05
-// it is 1.25e-5 s = 1.4 dt_0, where the accuracy report sees friction lost.
+// with alpha, so the bound is lowest at e 0.2, alpha 0.09: 7.5e-6 s < the study's 8.9e-6 s. At e
+// 0.4, alpha 0.05 it is 1.25e-5 s = 1.4 dt_0, where the accuracy report sees friction lost.
 // Evaluated at the pre-load overlap alpha d, like the bound above.
 struct StickSpinMode {
   double damping_rate = 0.0;    // lambda = 30 eta / m [1/s]
@@ -58,9 +59,9 @@ struct StickSpinMode {
 inline StickSpinMode stick_spin_mode(const Material& material, double alpha, double restitution) {
   const double overlap = alpha * material.diameter;
   const double mass = particle_mass(material);
-  const double damping = tsuji_kappa(restitution) *
-                         std::sqrt(effective_mass(material) * hertz_stiffness(material)) *
-                         std::sqrt(std::sqrt(overlap));  // eta [kg/s], as in hertz_tsuji.hpp
+  const ContactConstants constants =
+      make_contact_constants(material, restitution, /*friction=*/0.0, /*time_step=*/0.0);
+  const double damping = tsuji_damping(constants, std::sqrt(overlap));  // eta [kg/s]
   return {30.0 * damping / mass, 30.0 * mindlin_stiffness(material) * std::sqrt(overlap) / mass};
 }
 

@@ -14,6 +14,9 @@
 //     (U''' = (3/4) k_n xi^{-1/2}); rounding adds ~eps d / h <= 2e-10 (eps of r ~ d, divided by
 //     2h); measured 1.25e-7 at every overlap. A force inconsistent with U by more than 1e-6
 //     fails.
+//   - The elastic energy a recording step sums is the law's: a law whose elastic_energy is
+//     twice its base's records exactly twice the energy through the pair loop (the concept
+//     ContactLaw makes elastic_energy part of a law), and the base's equals its evaluation's.
 //   - A damped head-on collision loses energy: through the Simulation (pair loop and velocity
 //     Verlet), E = K + U_n never exceeds its value at the step before by more than 1e-9 E(0)
 //     (velocity Verlet's O(dt^2) energy fluctuation at dt = 8.9e-7 s, 1/10 of the default, is
@@ -30,6 +33,7 @@
 #include "closed_forms.hpp"
 #include "kernel/hertz_mindlin_tsuji.hpp"
 #include "kernel/hertz_tsuji.hpp"
+#include "kernel/pair_loop.hpp"
 #include "two_spheres.hpp"
 
 namespace orowan::kernel::test {
@@ -48,7 +52,8 @@ Law make_law(const Material& material = Material{}, double e = restitution) {
 template <class Law>
 void start_with_law(Simulation& simulation) {
   simulation.start_frozen(Law::needs_history ? friction : 0.0);
-  ASSERT_EQ(simulation.uses_frictional_law(), Law::needs_history);
+  ASSERT_EQ(simulation.contact_law(),
+            Law::needs_history ? ContactLawKind::hertz_mindlin_tsuji : ContactLawKind::hertz_tsuji);
 }
 
 // Sphere i at the origin side of j: r_i - r_j = r (cos a, sin a), moving and spinning, with a
@@ -126,6 +131,49 @@ TYPED_TEST(ContactLawTest, NewtonsThirdLawThroughPairLoop) {
   if (TypeParam::needs_rotation) {
     EXPECT_NE(p.torque[0], 0.0);
   }
+}
+
+// A law like `Base` whose elastic energy is twice Base's.
+template <class Base>
+struct DoubledEnergy : Base {
+  double elastic_energy(double overlap) const { return 2.0 * Base::elastic_energy(overlap); }
+};
+
+// The elastic energy the pair loop sums on a recording step, with `law`, for the pairs of
+// `simulation` (its list and particles).
+template <class Law>
+double recorded_elastic_energy(const Law& law, const Simulation& simulation) {
+  static_assert(ContactLaw<Law>);
+  const NeighborList& list = simulation.neighbor_list();
+  Particles particles = simulation.particles();
+  TangentialHistory history;
+  if constexpr (Law::needs_history) history.resize_for(list);
+  PairScratch scratch;
+  size_pair_buffers(pair_loop_shape<Law>(/*record=*/true, /*energy=*/false), list, particles.size(),
+                    scratch, nullptr);
+  PairSums sums;
+  compute_pair_forces(law, list, particles, history, /*update_history=*/false, scratch,
+                      PairLoopOutputs{.sums = &sums});
+  return sums.elastic_energy;
+}
+
+TYPED_TEST(ContactLawTest, RecordedElasticEnergyIsTheLaws) {
+  Scene scene;
+  const double d = scene.material.diameter;
+  const double r = 0.97 * d;
+  Simulation simulation = two_sphere_simulation(scene, {50 * d, 50 * d, 0.0, 0.0, 0.0},
+                                                {50 * d + 0.6 * r, 50 * d + 0.8 * r, 0, 0, 0});
+  start_with_law<TypeParam>(simulation);
+  ASSERT_EQ(simulation.neighbor_list().size(), 1u);
+  const TypeParam law = make_law<TypeParam>(scene.material);
+  PairInput pair;
+  pair.dx = -0.6 * r;
+  pair.dy = -0.8 * r;
+  const double evaluated = law.evaluate(pair, /*update_history=*/false).elastic_energy;
+  const double recorded = recorded_elastic_energy(law, simulation);
+  EXPECT_GT(recorded, 0.0);
+  EXPECT_NEAR(recorded, evaluated, 1e-12 * evaluated);
+  EXPECT_EQ(recorded_elastic_energy(DoubledEnergy<TypeParam>{law}, simulation), 2.0 * recorded);
 }
 
 TYPED_TEST(ContactLawTest, NoForceWithoutOverlap) {
