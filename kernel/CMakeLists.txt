@@ -6,6 +6,7 @@ add_library(orowan_kernel
   kernel_path.cpp
   neighbor_list.cpp
   pair_buffers.cpp
+  pair_search.cpp
   parameter_ranges.cpp
   scene.cpp
   simulation.cpp)

@@ -7,8 +7,7 @@
 
 #include "kernel_loops.hpp"
 
-#include "hertz_mindlin_tsuji.hpp"
-#include "hertz_tsuji.hpp"
+#include "contact_laws.hpp"
 #include "pair_loop.hpp"
 #include "velocity_verlet.hpp"
 
@@ -16,29 +15,21 @@ namespace orowan::kernel {
 OROWAN_KERNEL_ISA_BEGIN
 namespace {
 
-void pair_forces(const ContactConstants& constants, bool frictional, const NeighborList& list,
+void pair_forces(const ContactConstants& constants, ContactLawKind kind, const NeighborList& list,
                  Particles& particles, TangentialHistory& history, bool update_history,
                  PairScratch& scratch, const PairLoopOutputs& outputs) {
-  if (frictional) {
-    compute_pair_forces(HertzMindlinTsuji{constants}, list, particles, history, update_history,
-                        scratch, outputs);
-  } else {
-    compute_pair_forces(HertzTsuji{constants}, list, particles, history, update_history, scratch,
-                        outputs);
-  }
+  with_contact_law(kind, constants, [&](const auto& law) {
+    compute_pair_forces(law, list, particles, history, update_history, scratch, outputs);
+  });
 }
 
-void contact_force_split(const ContactConstants& constants, bool frictional,
+void contact_force_split(const ContactConstants& constants, ContactLawKind kind,
                          const NeighborList& list, const Particles& particles,
                          const TangentialHistory& history, TangentialHistory& updated,
                          PairScratch& scratch, ContactForceSplit& split) {
-  if (frictional) {
-    measure_contact_force_split(HertzMindlinTsuji{constants}, list, particles, history, updated,
-                                scratch, split);
-  } else {
-    measure_contact_force_split(HertzTsuji{constants}, list, particles, history, updated, scratch,
-                                split);
-  }
+  with_contact_law(kind, constants, [&](const auto& law) {
+    measure_contact_force_split(law, list, particles, history, updated, scratch, split);
+  });
 }
 
 double kick_and_drift(Particles& particles, const HalfKick& kick, double time_step,

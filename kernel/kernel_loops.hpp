@@ -7,6 +7,7 @@
 
 #include "contact_constants.hpp"
 #include "contact_force_split.hpp"
+#include "contact_law_kind.hpp"
 #include "neighbor_list.hpp"
 #include "pair_buffers.hpp"
 #include "particles.hpp"
@@ -16,13 +17,12 @@
 namespace orowan::kernel {
 
 struct KernelLoops {
-  // compute_pair_forces (pair_loop.hpp) with the frictional law (HertzMindlinTsuji) or the
-  // frictionless one (HertzTsuji).
-  void (*pair_forces)(const ContactConstants& constants, bool frictional, const NeighborList& list,
-                      Particles& particles, TangentialHistory& history, bool update_history,
-                      PairScratch& scratch, const PairLoopOutputs& outputs);
+  // compute_pair_forces (pair_loop.hpp) with the law of `law` (contact_law_kind.hpp).
+  void (*pair_forces)(const ContactConstants& constants, ContactLawKind law,
+                      const NeighborList& list, Particles& particles, TangentialHistory& history,
+                      bool update_history, PairScratch& scratch, const PairLoopOutputs& outputs);
   // measure_contact_force_split (pair_loop.hpp); `updated` is a copy of `history` it may change.
-  void (*contact_force_split)(const ContactConstants& constants, bool frictional,
+  void (*contact_force_split)(const ContactConstants& constants, ContactLawKind law,
                               const NeighborList& list, const Particles& particles,
                               const TangentialHistory& history, TangentialHistory& updated,
                               PairScratch& scratch, ContactForceSplit& split);

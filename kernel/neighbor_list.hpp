@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "box.hpp"
+#include "pair_search.hpp"
 #include "particles.hpp"
 
 namespace orowan::kernel {
@@ -54,19 +55,19 @@ struct NeighborList {
   std::int64_t find(std::int32_t i, std::int32_t j) const;
 
  private:
-  // Work arrays of build(), kept to avoid reallocating them at every rebuild.
-  struct FoundPair {
-    std::int32_t first, second;  // during the search: positions in cell order
-    double shift_x;
-  };
-  struct CellScratch {
-    std::vector<std::int32_t> cell_start, cell_of, cell_members, fill;
-    std::vector<double> cell_x, cell_y;
-    std::vector<std::uint8_t> cell_wall;
+  // The steps of build() after the search for close pairs (pair_search.hpp).
+  void sort_into_list_order(const std::vector<FoundPair>& found, std::size_t found_count,
+                            std::size_t particle_count);
+  void assign_virial_weights(const Particles& particles);
+
+  // Work arrays of build() and index_runs(), kept to avoid reallocating them at every rebuild.
+  struct BuildScratch {
+    CellBins bins;
     std::vector<FoundPair> found;
+    std::vector<std::int32_t> fill;
     std::vector<std::size_t> run_of_pair;  // index_runs()
   };
-  CellScratch scratch_;
+  BuildScratch scratch_;
 };
 
 }  // namespace orowan::kernel

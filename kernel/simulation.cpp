@@ -7,7 +7,8 @@
 #include <stdexcept>
 
 #include "bicrystal.hpp"
-#include "checkpoint_format.hpp"
+#include "checkpoint_fields.hpp"
+#include "contact_laws.hpp"
 #include "velocity_verlet.hpp"
 
 namespace orowan::kernel {
@@ -48,8 +49,11 @@ void Simulation::start(WallProtocol protocol, double friction, double shear_rate
   step_ = 0;
   friction_ = friction;
   shear_rate_ = shear_rate;
-  frictional_ = friction > 0.0 || force_general_law_;
-  if (!frictional_) std::fill(particles_.omega.begin(), particles_.omega.end(), 0.0);
+  contact_law_ = friction > 0.0 || force_general_law_ ? ContactLawKind::hertz_mindlin_tsuji
+                                                      : ContactLawKind::hertz_tsuji;
+  if (!needs_rotation(contact_law_)) {
+    std::fill(particles_.omega.begin(), particles_.omega.end(), 0.0);
+  }
 
   // Walls: the bottom row is at rest; the top row's velocity is set by its protocol.
   for (std::size_t i = 0; i < particles_.size(); ++i) {
@@ -69,7 +73,8 @@ void Simulation::start(WallProtocol protocol, double friction, double shear_rate
   history_ = TangentialHistory{};
   history_current_ = true;
   rebuild_neighbor_list();
-  if (frictional_) run_history_.resize_for(list_);  // zero: no contact has history yet
+  // Zero: no contact has history yet.
+  if (needs_history(contact_law_)) run_history_.resize_for(list_);
   history_current_ = false;
   core_tracker_ = CoreTracker{};
   compute_forces(/*update_history=*/false, /*record=*/true);
@@ -99,8 +104,8 @@ void Simulation::advance(long steps, long record_interval, const Recorder& recor
 //   - forces (plus virial and contact count on recording steps), the final half kick;
 //   - on recording steps: the observables, then the health check (health_check.hpp).
 void Simulation::step_once(bool record) {
-  const HalfKick kick =
-      half_kick_of(particles_, scene_.time_step, inverse_mass_, inverse_inertia_, frictional_);
+  const HalfKick kick = half_kick_of(particles_, scene_.time_step, inverse_mass_, inverse_inertia_,
+                                     needs_rotation(contact_law_));
   double moved = timers_.time(StepPhase::kick_and_drift, [&] { return kick_and_drift(kick); });
   ++step_;
   moved = std::max(moved, timers_.time(StepPhase::wall, [&] { return move_top_wall(); }));
@@ -210,7 +215,7 @@ void Simulation::rebuild_neighbor_list() {
     }
   }
   if (fails(check_escape(step_, particles_, box_.height, scene_.material.diameter))) return;
-  if (frictional_) {
+  if (needs_history(contact_law_)) {
     // The list the history is aligned with becomes previous_list_; the new list is built in the
     // buffers of the one before (no allocation, no copy). The history is carried over in list
     // order (pairs new to the list start at zero) and returned to run order.
@@ -240,8 +245,9 @@ ContactConstants Simulation::contact_constants() const {
 }
 
 void Simulation::size_pair_loop_buffers(bool record, bool energy) {
-  const PairLoopShape shape = frictional_ ? pair_loop_shape<HertzMindlinTsuji>(record, energy)
-                                          : pair_loop_shape<HertzTsuji>(record, energy);
+  const PairLoopShape shape = with_contact_law(contact_law_, {}, [&]<class Law>(const Law&) {
+    return pair_loop_shape<Law>(record, energy);
+  });
   size_pair_buffers(shape, list_, particles_.size(), scratch_, energy ? &energy_split_ : nullptr);
 }
 
@@ -250,9 +256,9 @@ void Simulation::compute_forces(bool update_history, bool record, const HalfKick
                                 .kick = kick,
                                 .split = energy_meter_ ? &energy_split_ : nullptr};
   size_pair_loop_buffers(record, energy_meter_.has_value());
-  loops_->pair_forces(contact_constants(), frictional_, list_, particles_, run_history_,
+  loops_->pair_forces(contact_constants(), contact_law_, list_, particles_, run_history_,
                       update_history, scratch_, outputs);
-  if (frictional_) history_current_ = false;
+  if (needs_history(contact_law_)) history_current_ = false;
   if (wall_.protocol == WallProtocol::relaxation) wall_mean_force_ = wall_.mean_force_x(particles_);
 }
 
@@ -274,7 +280,7 @@ void Simulation::start_energy_balance() {
   const auto measure = [&](const Particles& evaluated) {
     size_pair_loop_buffers(/*record=*/false, /*energy=*/true);
     split_history_ = run_history_;
-    loops_->contact_force_split(contact_constants(), frictional_, list_, evaluated, run_history_,
+    loops_->contact_force_split(contact_constants(), contact_law_, list_, evaluated, run_history_,
                                 split_history_, scratch_, energy_split_);
     energy_meter_->start(scene_.time_step, energy_split_, kinetic);
   };
@@ -283,8 +289,8 @@ void Simulation::start_energy_balance() {
     return;
   }
   Particles evaluated = particles_;
-  const HalfKick kick =
-      half_kick_of(evaluated, scene_.time_step, inverse_mass_, inverse_inertia_, frictional_);
+  const HalfKick kick = half_kick_of(evaluated, scene_.time_step, inverse_mass_, inverse_inertia_,
+                                     needs_rotation(contact_law_));
   apply_half_kick(evaluated, kick, /*direction=*/-1.0);
   if (wall_.protocol == WallProtocol::relaxation) {
     const double wall_velocity =
@@ -390,118 +396,63 @@ void Simulation::count_contacts(std::vector<int>& count) const {
   }
 }
 
-Checkpoint Simulation::checkpoint() const {
-  Checkpoint c;
-  const Particles& p = particles_;
-  c.reals = {{"x", p.x},
-             {"y", p.y},
-             {"vx", p.vx},
-             {"vy", p.vy},
-             {"omega", p.omega},
-             {"fx", p.fx},
-             {"fy", p.fy},
-             {"torque", p.torque},
-             {"list_shift_x", list_.shift_x},
-             {"list_virial_weight", list_.virial_weight},
-             {"list_x_at_build", list_.x_at_build},
-             {"list_y_at_build", list_.y_at_build},
-             {"history_x", tangential_history().x},
-             {"history_y", tangential_history().y},
-             {"wall_start_x", wall_.start_x},
-             {"wall_image_shift", wall_.image_shift},
-             {"wall_velocity", {wall_.velocity}},
-             {"wall_displacement", {wall_.displacement}},
-             {"wall_mean_force", {wall_mean_force_}},
-             {"shear_rate", {shear_rate_}},
-             {"friction", {friction_}},
-             {"core_previous_wrapped_x", {core_tracker_.previous_wrapped_x}},
-             {"core_unwrapped_x", {core_tracker_.unwrapped_x}}};
-  const auto to64 = [](const std::vector<std::int32_t>& v) {
-    return std::vector<std::int64_t>(v.begin(), v.end());
+// The table of checkpoint() and restore(). The history is its list-order copy: checkpoint()
+// refreshes it first, restore() returns it to run order after; the runs of the list are
+// recomputed from its pair arrays.
+template <class Self>
+auto Simulation::checkpoint_fields(Self& s) {
+  auto& p = s.particles_;
+  auto& list = s.list_;
+  auto& wall = s.wall_;
+  auto& core = s.core_tracker_;
+  const auto field = [](const char* name, auto& value, Format1Place format1 = {}) {
+    return checkpoint_field(name, value, format1);
   };
-  c.integers = {{"format", {checkpoint_format}},
-                {"list_first", to64(list_.first)},
-                {"list_second", to64(list_.second)},
-                {"list_group_begin", to64(list_.group_begin)},
-                {"step", {step_}},
-                {"wall_protocol", {static_cast<std::int64_t>(wall_.protocol)}},
-                {"frictional", {frictional_ ? 1 : 0}},
-                {"neighbor_builds", {static_cast<std::int64_t>(neighbor_builds_)}},
-                {"mobile_begin", {static_cast<std::int64_t>(p.mobile_begin)}},
-                {"mobile_end", {static_cast<std::int64_t>(p.mobile_end)}},
-                {"core_has_previous", {core_tracker_.has_previous ? 1 : 0}}};
-  return c;
+  return std::tuple{field("x", p.x),
+                    field("y", p.y),
+                    field("vx", p.vx),
+                    field("vy", p.vy),
+                    field("omega", p.omega),
+                    field("fx", p.fx),
+                    field("fy", p.fy),
+                    field("torque", p.torque),
+                    field("mobile_begin", p.mobile_begin, {"state", 4}),
+                    field("mobile_end", p.mobile_end, {"state", 5}),
+                    field("list_first", list.first),
+                    field("list_second", list.second),
+                    field("list_group_begin", list.group_begin),
+                    field("list_shift_x", list.shift_x),
+                    field("list_virial_weight", list.virial_weight),
+                    field("list_x_at_build", list.x_at_build),
+                    field("list_y_at_build", list.y_at_build),
+                    field("history_x", s.history_.x),
+                    field("history_y", s.history_.y),
+                    field("wall_protocol", wall.protocol, {"state", 1}),
+                    field("wall_start_x", wall.start_x),
+                    field("wall_image_shift", wall.image_shift),
+                    field("wall_velocity", wall.velocity, {"scalars", 0}),
+                    field("wall_displacement", wall.displacement, {"scalars", 1}),
+                    field("wall_mean_force", s.wall_mean_force_, {"scalars", 2}),
+                    field("shear_rate", s.shear_rate_, {"scalars", 3}),
+                    field("friction", s.friction_, {"scalars", 4}),
+                    field("contact_law", s.contact_law_, {"state", 2}),
+                    field("step", s.step_, {"state", 0}),
+                    field("neighbor_builds", s.neighbor_builds_, {"state", 3}),
+                    field("core_has_previous", core.has_previous, {"core_tracker", 0}),
+                    field("core_previous_wrapped_x", core.previous_wrapped_x, {"core_tracker", 1}),
+                    field("core_unwrapped_x", core.unwrapped_x, {"core_tracker", 2})};
+}
+
+Checkpoint Simulation::checkpoint() const {
+  tangential_history();  // the list-order copy the table holds, current
+  return write_checkpoint_fields(checkpoint_fields(*this));
 }
 
 void Simulation::restore(const Checkpoint& c) {
-  const auto real = [&](const char* name) -> const std::vector<double>& {
-    const auto it = c.reals.find(name);
-    if (it == c.reals.end())
-      throw std::invalid_argument(fmt::format("checkpoint lacks '{}'", name));
-    return it->second;
-  };
-  const auto integer = [&](const char* name) -> const std::vector<std::int64_t>& {
-    const auto it = c.integers.find(name);
-    if (it == c.integers.end()) {
-      throw std::invalid_argument(fmt::format("checkpoint lacks '{}'", name));
-    }
-    return it->second;
-  };
-  const std::int64_t format = c.integers.contains("format") ? integer("format").at(0) : 1;
-  if (format < 1 || format > checkpoint_format) {
-    throw std::invalid_argument(fmt::format(
-        "checkpoint format {} is not one this build reads (1 to {})", format, checkpoint_format));
-  }
-  // A scalar: its own entry (format 2) or element `index` of a positional array (format 1,
-  // checkpoint_format.hpp).
-  const auto real_scalar = [&](const char* name, const char* array, std::size_t index) {
-    return format >= 2 ? real(name).at(0) : real(array).at(index);
-  };
-  const auto integer_scalar = [&](const char* name, std::size_t index) {
-    return format >= 2 ? integer(name).at(0) : integer("state").at(index);
-  };
-  const auto to32 = [](const std::vector<std::int64_t>& v) {
-    return std::vector<std::int32_t>(v.begin(), v.end());
-  };
-  Particles& p = particles_;
-  p.x = real("x");
-  p.y = real("y");
-  p.vx = real("vx");
-  p.vy = real("vy");
-  p.omega = real("omega");
-  p.fx = real("fx");
-  p.fy = real("fy");
-  p.torque = real("torque");
-  list_.shift_x = real("list_shift_x");
-  list_.virial_weight = real("list_virial_weight");
-  list_.x_at_build = real("list_x_at_build");
-  list_.y_at_build = real("list_y_at_build");
-  list_.first = to32(integer("list_first"));
-  list_.second = to32(integer("list_second"));
-  list_.group_begin = to32(integer("list_group_begin"));
+  read_checkpoint_fields(c, checkpoint_fields(*this));
   list_.index_runs();
-  history_.x = real("history_x");
-  history_.y = real("history_y");
   history_.to_run_order(list_, run_history_);
   history_current_ = true;
-  wall_.start_x = real("wall_start_x");
-  wall_.image_shift = real("wall_image_shift");
-  wall_.velocity = real_scalar("wall_velocity", "scalars", 0);
-  wall_.displacement = real_scalar("wall_displacement", "scalars", 1);
-  wall_mean_force_ = real_scalar("wall_mean_force", "scalars", 2);
-  shear_rate_ = real_scalar("shear_rate", "scalars", 3);
-  friction_ = real_scalar("friction", "scalars", 4);
-  core_tracker_ =
-      CoreTracker{.has_previous = format >= 2 ? integer("core_has_previous").at(0) != 0
-                                              : real("core_tracker").at(0) != 0.0,
-                  .previous_wrapped_x = real_scalar("core_previous_wrapped_x", "core_tracker", 1),
-                  .unwrapped_x = real_scalar("core_unwrapped_x", "core_tracker", 2)};
-  step_ = integer_scalar("step", 0);
-  wall_.protocol = static_cast<WallProtocol>(integer_scalar("wall_protocol", 1));
-  frictional_ = integer_scalar("frictional", 2) != 0;
-  neighbor_builds_ = static_cast<std::size_t>(integer_scalar("neighbor_builds", 3));
-  p.mobile_begin = static_cast<std::size_t>(integer_scalar("mobile_begin", 4));
-  p.mobile_end = static_cast<std::size_t>(integer_scalar("mobile_end", 5));
   failure_.reset();
   if (energy_meter_) start_energy_balance();
 }

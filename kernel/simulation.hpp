@@ -13,6 +13,7 @@
 #include "box.hpp"
 #include "checkpoint.hpp"
 #include "contact_force_split.hpp"
+#include "contact_law_kind.hpp"
 #include "dislocation_core.hpp"
 #include "energy_balance.hpp"
 #include "failure.hpp"
@@ -44,7 +45,8 @@ class Simulation {
   void start_frozen(double friction = 0.0);
   void start_relaxation();
   void start_shear(const ShearSettings& settings);
-  // Uses the frictional law even at mu_p = 0 (to test that the fast path is equivalent).
+  // Uses the frictional law (hertz_mindlin_tsuji) even at mu_p = 0 (to test that the fast path
+  // is equivalent).
   void force_general_contact_law(bool general) { force_general_law_ = general; }
   // Switches the Tsuji damping off (eta = 0), for tests of energy conservation: kappa(e) has no
   // root in (0, 1] (kappa(1) = 3e-4).
@@ -82,7 +84,8 @@ class Simulation {
   long step() const { return step_; }
   double shear_rate() const { return shear_rate_; }
   double friction() const { return friction_; }
-  bool uses_frictional_law() const { return frictional_; }
+  // The law of the phase: hertz_tsuji at mu_p = 0, else (or forced) hertz_mindlin_tsuji.
+  ContactLawKind contact_law() const { return contact_law_; }
   std::size_t neighbor_builds() const { return neighbor_builds_; }
   HealthLimits& health_limits() { return health_limits_; }
 
@@ -100,6 +103,10 @@ class Simulation {
   void restore(const Checkpoint& checkpoint);
 
  private:
+  // Every checkpointed field, once (checkpoint_fields.hpp); Self is Simulation or const
+  // Simulation.
+  template <class Self>
+  static auto checkpoint_fields(Self& simulation);
   void start(WallProtocol protocol, double friction, double shear_rate);
   void step_once(bool record);
   double kick_and_drift(const HalfKick& kick);
@@ -138,7 +145,7 @@ class Simulation {
   double shear_rate_ = 0.0;
   double friction_ = 0.0;
   double wall_mean_force_ = 0.0;  // relaxation: mean x force on the top wall particles [N]
-  bool frictional_ = false;
+  ContactLawKind contact_law_ = ContactLawKind::hertz_tsuji;
   bool force_general_law_ = false;
   bool damping_disabled_ = false;
   long step_ = 0;

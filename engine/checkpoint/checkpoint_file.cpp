@@ -26,6 +26,7 @@ constexpr std::int64_t format_version = 4;
 constexpr std::int64_t format_version_without_seal = 3;
 constexpr std::int64_t format_version_without_snapshots = 2;
 constexpr const char* snapshots_group = "snapshots";
+constexpr const char* texts_group = "texts";  // kernel::Checkpoint::texts, as its attributes
 
 // Makes `path` (a file or a directory) durable before it is relied upon.
 void sync_to_disk(const std::string& path) {
@@ -110,6 +111,12 @@ void write_contents(const std::string& path, const RunCheckpoint& checkpoint) {
   for (const auto& [name, values] : checkpoint.state.integers) {
     hdf5::write_vector<std::int64_t>(file, "integers/" + name, values);
   }
+  if (!checkpoint.state.texts.empty()) {
+    const hdf5::Group texts = hdf5::Group::create(file, texts_group);
+    for (const auto& [name, text] : checkpoint.state.texts) {
+      hdf5::write_attribute(texts, name, text);
+    }
+  }
   for (std::size_t k = 0; k < observable_count; ++k) {
     hdf5::write_vector<double>(file, fmt::format("series/{}", store_layout::observables[k]),
                                checkpoint.series.columns[k]);
@@ -161,6 +168,21 @@ std::vector<std::string> member_names(const hdf5::File& file, const char* group)
   return names;
 }
 
+// Names of the attributes of group `group` of `file` (none if there is no such group).
+std::vector<std::string> attribute_names(const hdf5::File& file, const char* group) {
+  std::vector<std::string> names;
+  if (!hdf5::exists(file, group)) return names;
+  const hdf5::Group members = hdf5::Group::open(file, group);
+  const auto collect = [](hid_t, const char* name, const H5A_info_t*, void* data) -> herr_t {
+    static_cast<std::vector<std::string>*>(data)->push_back(name);
+    return 0;
+  };
+  hdf5::check_status(
+      H5Aiterate2(members.id(), H5_INDEX_NAME, H5_ITER_INC, nullptr, collect, &names),
+      fmt::format("list the attributes of '{}' of '{}'", group, file.file_path()));
+  return names;
+}
+
 void require(bool condition, const std::string& path, const std::string& what) {
   if (!condition) throw DamagedCheckpoint(fmt::format("'{}': {}", path, what));
 }
@@ -191,6 +213,12 @@ RunCheckpoint read_contents(const std::string& path, const std::string& expected
   }
   for (const std::string& name : member_names(file, "integers")) {
     checkpoint.state.integers[name] = hdf5::read_vector<std::int64_t>(file, "integers/" + name);
+  }
+  if (hdf5::exists(file, texts_group)) {
+    const hdf5::Group texts = hdf5::Group::open(file, texts_group);
+    for (const std::string& name : attribute_names(file, texts_group)) {
+      checkpoint.state.texts[name] = hdf5::read_string_attribute(texts, name);
+    }
   }
   for (std::size_t k = 0; k < observable_count; ++k) {
     checkpoint.series.columns[k] =

@@ -17,8 +17,9 @@
 // guarantee without a sync.
 //
 // Layout: attributes format = "orowan-checkpoint", format_version = 4, run_id, wall_seconds,
-// restarts; /reals/<name> float64 and /integers/<name> int64
-// (kernel::Checkpoint, stored exactly, so a restored run continues bit for bit);
+// restarts; /reals/<name> float64, /integers/<name> int64 and the string attributes of /texts
+// (kernel::Checkpoint, stored exactly, so a restored run continues bit for bit; /texts is absent
+// from files of kernel checkpoint formats before 3, kernel/checkpoint_format.hpp);
 // /series/<observable> float64 (the records of a shear run so far); /snapshots/{step, strain, time}
 // [snapshots] and /snapshots/<particle field> [snapshots x particles] (the snapshots so far,
 // snapshot by snapshot; only in checkpoints of runs that take snapshots); then the 32-byte seal.

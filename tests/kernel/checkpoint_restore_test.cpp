@@ -7,11 +7,14 @@
 // neighbour-rebuild step and B crosses several rebuilds (history carry-over). The relaxation
 // phase (top wall driven by its mean force) is checked the same way. A checkpoint of format 1
 // (the scalars in positional arrays, kernel/checkpoint_format.hpp) restores to the same
-// continuation, and a format newer than the build is refused.
+// continuation, and so does one of format 2 (the law as the integer "frictional" instead of its
+// name), with either law; a format newer than the build, or an unknown law, is refused.
 
 #include <gtest/gtest.h>
 
 #include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "kernel/checkpoint_format.hpp"
@@ -88,8 +91,19 @@ TEST(CheckpointRestore, FrictionalShearContinuesBitForBit) {
   expect_same_records(continued, resumed);
 }
 
-// The same state in format 1: the named scalars gathered into the positional arrays.
+// The same state in format 2: the law as the integer flag "frictional" instead of its name.
+Checkpoint as_format_2(Checkpoint c) {
+  const std::string law = c.texts.at("contact_law");
+  EXPECT_TRUE(law == "hertz_tsuji" || law == "hertz_mindlin_tsuji") << law;
+  c.texts.erase("contact_law");
+  c.integers["frictional"] = {law == "hertz_mindlin_tsuji" ? 1 : 0};
+  c.integers["format"] = {2};
+  return c;
+}
+
+// The same state in format 1: the named scalars of format 2 gathered into the positional arrays.
 Checkpoint as_format_1(Checkpoint c) {
+  c = as_format_2(std::move(c));
   const auto take_real = [&](const char* name) {
     const double value = c.reals.at(name).at(0);
     c.reals.erase(name);
@@ -113,19 +127,59 @@ Checkpoint as_format_1(Checkpoint c) {
   return c;
 }
 
-TEST(CheckpointRestore, FormatOneCheckpointContinuesBitForBit) {
-  Simulation original = small_relaxed_crystal();
-  original.start_shear({/*shear_rate=*/5.0, /*friction=*/0.1});
-  original.advance(1237);
+// A checkpoint of `original` converted by `convert` restores to the same continuation, with the
+// same law.
+void expect_converted_checkpoint_continues(Simulation& original,
+                                           Checkpoint (*convert)(Checkpoint)) {
   const Checkpoint checkpoint = original.checkpoint();
   EXPECT_EQ(checkpoint.integers.at("format"), std::vector<std::int64_t>{checkpoint_format});
   const std::vector<Observables> continued = run(original, 1000);
 
   Simulation restored(small_crystal_scene());
-  restored.restore(as_format_1(checkpoint));
+  restored.restore(convert(checkpoint));
+  EXPECT_EQ(restored.contact_law(), original.contact_law());
   const std::vector<Observables> resumed = run(restored, 1000);
   expect_same_state(original, restored);
   expect_same_records(continued, resumed);
+}
+
+TEST(CheckpointRestore, CheckpointNamesTheContactLaw) {
+  Simulation simulation = small_relaxed_crystal();
+  simulation.start_shear({/*shear_rate=*/5.0, /*friction=*/0.1});
+  EXPECT_EQ(simulation.checkpoint().texts.at("contact_law"), "hertz_mindlin_tsuji");
+  EXPECT_FALSE(simulation.checkpoint().integers.contains("frictional"));
+  simulation.start_shear({/*shear_rate=*/5.0, /*friction=*/0.0});
+  EXPECT_EQ(simulation.checkpoint().texts.at("contact_law"), "hertz_tsuji");
+}
+
+TEST(CheckpointRestore, UnknownContactLawIsRefused) {
+  Simulation simulation(small_crystal_scene());
+  simulation.start_relaxation();
+  Checkpoint checkpoint = simulation.checkpoint();
+  checkpoint.texts["contact_law"] = "linear_spring";
+  Simulation restored(small_crystal_scene());
+  EXPECT_THROW(restored.restore(checkpoint), std::invalid_argument);
+}
+
+TEST(CheckpointRestore, FormatTwoCheckpointContinuesBitForBit) {
+  Simulation frictional = small_relaxed_crystal();
+  frictional.start_shear({/*shear_rate=*/5.0, /*friction=*/0.1});
+  frictional.advance(1237);
+  ASSERT_EQ(frictional.contact_law(), ContactLawKind::hertz_mindlin_tsuji);
+  expect_converted_checkpoint_continues(frictional, as_format_2);
+
+  Simulation frictionless = small_relaxed_crystal();
+  frictionless.start_shear({/*shear_rate=*/5.0, /*friction=*/0.0});
+  frictionless.advance(1237);
+  ASSERT_EQ(frictionless.contact_law(), ContactLawKind::hertz_tsuji);
+  expect_converted_checkpoint_continues(frictionless, as_format_2);
+}
+
+TEST(CheckpointRestore, FormatOneCheckpointContinuesBitForBit) {
+  Simulation original = small_relaxed_crystal();
+  original.start_shear({/*shear_rate=*/5.0, /*friction=*/0.1});
+  original.advance(1237);
+  expect_converted_checkpoint_continues(original, as_format_1);
 }
 
 TEST(CheckpointRestore, NewerFormatIsRefused) {

@@ -36,8 +36,8 @@ TEST(FastPath, FrictionlessGeneralLawGivesTheSameTrajectory) {
   const ShearSettings shear{/*shear_rate=*/1.0, /*friction=*/0.0};
   fast.start_shear(shear);
   general.start_shear(shear);
-  EXPECT_FALSE(fast.uses_frictional_law());
-  EXPECT_TRUE(general.uses_frictional_law());
+  EXPECT_EQ(fast.contact_law(), ContactLawKind::hertz_tsuji);
+  EXPECT_EQ(general.contact_law(), ContactLawKind::hertz_mindlin_tsuji);
 
   std::vector<Observables> fast_records, general_records;
   fast.advance(shear_steps, record_interval,
