@@ -14,7 +14,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <memory>
+#include <stdexcept>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +28,7 @@
 #include "app/parameter_validators.hpp"
 #include "engine/campaign/campaign.hpp"
 #include "engine/campaign/campaign_compatibility.hpp"
+#include "engine/campaign/campaign_keys.hpp"
 #include "engine/store/store.hpp"
 #include "kernel/energy_balance.hpp"
 #include "kernel/phase_timers.hpp"
@@ -39,11 +42,13 @@ namespace {
 struct SimulateOptions {
   kernel::Scene scene;  // material, size, alpha, restitution, time step
   kernel::ShearSettings shear;
-  long relaxation_steps = 100000;
-  long shear_steps = 100000;
-  long record_interval = 100;
-  long checkpoint_interval = 0;  // 0: a tenth of the longer run
-  long snapshot_interval = 0;    // 0: no snapshots
+  // checkpoint_interval 0: a tenth of the longer run (resolved in campaign_text).
+  engine::Protocol protocol = {.relaxation_steps = 100000,
+                               .shear_steps = 100000,
+                               .record_interval = 100,
+                               .checkpoint_interval = 0,
+                               .adaptive_stop = std::nullopt,
+                               .snapshot_interval = std::nullopt};
   double steady_fraction = 0.2;
   bool allow_unstable_time_step = false;
   bool energy_balance = false;
@@ -58,45 +63,56 @@ std::string quoted(const std::string& text) {
   return out + "'";
 }
 
-// The campaign of one grid point that the options describe. "{}" prints a double in its
-// shortest form that reads back to the same value, so the campaign holds exactly the options.
+// "  key: value" for every key of `table` that `section` sets (engine/campaign/campaign_keys.hpp),
+// nested sections as maps indented below their key. "{}" prints a double in its shortest form
+// that reads back to the same value, so the campaign holds exactly the options.
+template <class Table, class Section>
+std::string yaml_keys(const Table& table, const Section& section, const std::string& indent) {
+  std::string text;
+  engine::for_each_key(table, [&](const auto& key) {
+    using Key = std::decay_t<decltype(key)>;
+    const auto& value = section.*key.member;
+    if constexpr (Key::optional) {
+      if (!value) return;
+      if constexpr (Key::nested) {
+        text += fmt::format("{}{}:\n", indent, key.name) +
+                yaml_keys(engine::keys_of(std::type_identity<typename Key::Value>{}), *value,
+                          indent + "  ");
+      } else {
+        text += fmt::format("{}{}: {}\n", indent, key.name, *value);
+      }
+    } else {
+      text += fmt::format("{}{}: {}\n", indent, key.name, value);
+    }
+  });
+  return text;
+}
+
+// The campaign of one grid point that the options describe.
 std::string campaign_text(const SimulateOptions& options) {
   const kernel::Scene& scene = options.scene;
-  const kernel::Material& material = scene.material;
-  const long checkpoint_interval =
-      options.checkpoint_interval > 0
-          ? options.checkpoint_interval
-          : std::max(1L, (std::max(options.relaxation_steps, options.shear_steps) + 9) / 10);
+  engine::Protocol protocol = options.protocol;
+  if (protocol.checkpoint_interval <= 0) {
+    protocol.checkpoint_interval =
+        std::max(1L, (std::max(protocol.relaxation_steps, protocol.shear_steps) + 9) / 10);
+  }
   return fmt::format(
       "# written by `orowan simulate`\n"
       "name: simulate\n"
       "store: {}\n"
-      "material:\n"
-      "  density: {}\n"
-      "  diameter: {}\n"
-      "  youngs_modulus: {}\n"
-      "  poisson_ratio: {}\n"
+      "material:\n{}"
       "time_step: {}\n"
-      "protocol:\n"
-      "  relaxation_steps: {}\n"
-      "  shear_steps: {}\n"
-      "  record_interval: {}\n"
-      "  checkpoint_interval: {}\n"
-      "{}"
+      "protocol:\n{}"
       "grid:\n"
       "  sizes: [[{}, {}]]\n"
       "  alpha: [{}]\n"
       "  shear_rate: [{}]\n"
       "  friction: [{}]\n"
       "  restitution: [{}]\n",
-      quoted(options.output), material.density, material.diameter, material.youngs_modulus,
-      material.poisson_ratio, scene.time_step, options.relaxation_steps, options.shear_steps,
-      options.record_interval, checkpoint_interval,
-      options.snapshot_interval > 0
-          ? fmt::format("  snapshot_interval: {}\n", options.snapshot_interval)
-          : std::string(),
-      scene.shape.cells_x, scene.shape.rows, scene.shape.alpha, options.shear.shear_rate,
-      options.shear.friction, scene.restitution);
+      quoted(options.output), yaml_keys(engine::material_keys, scene.material, "  "),
+      scene.time_step, yaml_keys(engine::protocol_keys, protocol, "  "), scene.shape.cells_x,
+      scene.shape.rows, scene.shape.alpha, options.shear.shear_rate, options.shear.friction,
+      scene.restitution);
 }
 
 // The energy balance of the shear run, W_wall = dK + dU_n + dU_t + D_n + D_t + residual.
@@ -167,7 +183,7 @@ int print_results(const SimulateOptions& options, const Measured& measured) {
       store.series().read(shear_row, static_cast<std::size_t>(records.back().series_length));
   if (series.size() < 2) {
     spdlog::warn("fewer than 2 records: no steady stress ratio (record_interval {})",
-                 options.record_interval);
+                 options.protocol.record_interval);
     return done;
   }
   const auto& sigma_xy = series.column("sigma_xy");
@@ -249,13 +265,39 @@ std::string option_names(const std::string& name) {
 // Adds `--<key>` (the campaign file's key, e.g. --shear_rate), its dashed spelling
 // (--shear-rate) and its short aliases (app/parameter_names.hpp: --mu_p, --rate, -e) for
 // `value`.
-template <class T>
-CLI::Option* add_key(CLI::App& command, const std::string& key, T& value,
-                     const std::string& description) {
+std::string key_option_names(const std::string& key) {
   std::string names = option_names(key);
   for (const auto& [alias, aliased] : parameter_aliases)
     if (aliased == key) names += "," + option_names(std::string(alias));
-  return command.add_option(names, value, description)->capture_default_str();
+  return names;
+}
+
+template <class T>
+CLI::Option* add_key(CLI::App& command, const std::string& key, T& value,
+                     const std::string& description) {
+  return command.add_option(key_option_names(key), value, description)->capture_default_str();
+}
+
+// The same option names, for an option that calls `set` with its value.
+template <class T>
+CLI::Option* add_key_function(CLI::App& command, const std::string& key,
+                              std::function<void(const T&)> set, const std::string& description) {
+  return command.add_option_function<T>(key_option_names(key), std::move(set), description);
+}
+
+// The kernel's range of the parameter of a campaign key (kernel::parameter::all: its keys are
+// the campaign file's).
+const kernel::ParameterRange& kernel_range(std::string_view key) {
+  for (const kernel::ParameterRange* range : kernel::parameter::all)
+    if (range->key == key) return *range;
+  throw std::logic_error(fmt::format("no kernel range for the key {}", key));
+}
+
+// What `simulate` makes of a protocol key's 0 (its default), after the key's own description.
+std::string simulate_note(std::string_view key) {
+  if (key == "checkpoint_interval") return "; 0: a tenth of the longer run";
+  if (key == "snapshot_interval") return "; 0: none (`orowan export --snapshot K` reads them)";
+  return "";
 }
 
 }  // namespace
@@ -287,33 +329,38 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
   check_shown(add_key(*command, "restitution", scene.restitution,
                       "grid.restitution: nominal restitution e of the tsuji damping"),
               in_range(kernel::parameter::restitution));
-  // material: and time_step:
-  check_shown(add_key(*command, "density", material.density, "material.density rho [kg/m^3]"),
-              in_range(kernel::parameter::density));
-  check_shown(add_key(*command, "diameter", material.diameter, "material.diameter d [m]"),
-              in_range(kernel::parameter::diameter));
-  check_shown(add_key(*command, "youngs_modulus", material.youngs_modulus,
-                      "material.youngs_modulus E [Pa]"),
-              in_range(kernel::parameter::youngs_modulus));
-  check_shown(
-      add_key(*command, "poisson_ratio", material.poisson_ratio, "material.poisson_ratio nu"),
-      in_range(kernel::parameter::poisson_ratio));
+  // material: (the kernel's range of each, kernel/parameter_ranges.hpp, checks it here too)
+  engine::for_each_key(engine::material_keys, [&](const auto& key) {
+    check_shown(add_key(*command, std::string(key.name), material.*key.member,
+                        fmt::format("material.{}: {}", key.name, key.description)),
+                in_range(kernel_range(key.name)));
+  });
   check_shown(add_key(*command, "time_step", scene.time_step,
                       "time_step dt [s], at most the stability bound (docs/campaigns.md)"),
               in_range(kernel::parameter::time_step));
-  // protocol:
-  add_key(*command, "relaxation_steps", options->relaxation_steps,
-          "protocol.relaxation_steps: steps of the relaxation (mu_p = 0), >= 1");
-  add_key(*command, "shear_steps", options->shear_steps,
-          "protocol.shear_steps: steps of the shear run, >= 1");
-  add_key(*command, "record_interval", options->record_interval,
-          "protocol.record_interval: steps between records, 1 ... shear_steps");
-  add_key(*command, "checkpoint_interval", options->checkpoint_interval,
-          "protocol.checkpoint_interval: steps between checkpoints (and progress lines); 0: a "
-          "tenth of the longer run");
-  add_key(*command, "snapshot_interval", options->snapshot_interval,
-          "protocol.snapshot_interval: steps between stored configurations of the shear run "
-          "(a multiple of record_interval; `orowan export --snapshot K`); 0: none");
+  // protocol: (its counts are checked with the campaign: some against others)
+  engine::for_each_key(engine::protocol_keys, [&](const auto& key) {
+    using Key = std::decay_t<decltype(key)>;
+    if constexpr (Key::nested) {
+      return;  // adaptive_stop: the one shear run runs to its end
+    } else {
+      const std::string description = fmt::format("protocol.{}: {}{}", key.name,
+                                                  key.description, simulate_note(key.name));
+      auto& value = options->protocol.*key.member;
+      if constexpr (Key::optional) {
+        using Count = typename Key::Value;
+        add_key_function<Count>(
+            *command, std::string(key.name),
+            [&value](const Count& count) {
+              value = count > 0 ? std::optional<Count>(count) : std::nullopt;
+            },
+            description)
+            ->default_str("0");
+      } else {
+        add_key(*command, std::string(key.name), value, description);
+      }
+    }
+  });
   // What simulate adds to a campaign:
   check_shown(
       command

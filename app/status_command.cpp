@@ -173,13 +173,12 @@ std::string json_optional(const std::optional<double>& value) {
   return value ? json_number(*value) : "null";
 }
 
-void print_json(const StatusView& view) {
-  const StatusOptions& options = view.options;
+// The store, its campaign and the run counts.
+void print_json_summary(const StatusView& view) {
   const StoreRuns& runs = view.runs;
   const bool running = view.running;
-  const std::string running_key = state_name(RunState::running, running);
-  fmt::print("{{\n  \"store\": {},\n  \"campaign\": {},\n  \"campaign_hash\": {},\n",
-             json_string(options.store_path), json_string(view.store.campaign_name()),
+  fmt::print("  \"store\": {},\n  \"campaign\": {},\n  \"campaign_hash\": {},\n",
+             json_string(view.options.store_path), json_string(view.store.campaign_name()),
              json_string(view.store.campaign_hash()));
   fmt::print("  \"campaign_running\": {},\n  \"campaign_state\": {},\n", running ? "true" : "false",
              json_string(view.campaign_line));
@@ -192,11 +191,13 @@ void print_json(const StatusView& view) {
       "  \"counts\": {{\"total\": {}, \"done\": {}, \"converged\": {}, \"{}\": {}, \"pending\": "
       "{}, \"failed\": {}}},\n",
       view.total.runs, view.count(RunState::done) + view.count(RunState::converged),
-      view.count(RunState::converged), running_key, view.count(RunState::running),
-      view.count(RunState::pending), view.count(RunState::failed));
+      view.count(RunState::converged), state_name(RunState::running, running),
+      view.count(RunState::running), view.count(RunState::pending), view.count(RunState::failed));
   fmt::print("  \"particle_steps\": {},\n  \"progress\": {},\n",
              json_number(view.total.particle_steps), json_number(view.progress()));
+}
 
+void print_json_timing(const StatusView& view) {
   const CampaignTiming& timing = view.timing;
   fmt::print(
       "  \"timing\": {{\"ended_runs\": {}, \"first_start_utc\": {}, \"last_finish_utc\": {}, "
@@ -212,10 +213,15 @@ void print_json(const StatusView& view) {
       json_optional(timing.runs_per_hour), json_optional(timing.particle_steps_per_second),
       timing.remaining_runs, json_number(timing.remaining_particle_steps),
       json_number(timing.remaining_core_seconds), json_optional(timing.eta_seconds),
-      json_string(eta_basis_name(timing.basis)), runs.adaptive ? "true" : "false",
+      json_string(eta_basis_name(timing.basis)), view.runs.adaptive ? "true" : "false",
       timing.job_start ? json_string(format_utc(*timing.job_start)) : "null",
       json_number(timing.job_core_seconds));
+}
 
+// The groups of --by (none with --summary).
+void print_json_groups(const StatusView& view) {
+  const StatusOptions& options = view.options;
+  const std::string running_key = state_name(RunState::running, view.running);
   const std::vector<std::string> titles = key_titles(view.axes);
   fmt::print("  \"group_by\": [");
   for (std::size_t k = 0; k < view.axes.size(); ++k)
@@ -243,7 +249,13 @@ void print_json(const StatusView& view) {
                         : 0.0));
   }
   fmt::print("{}],\n", view.groups.empty() || options.summary_only ? "" : "\n  ");
+}
 
+// The listed runs (none with --summary).
+void print_json_runs(const StatusView& view) {
+  const StatusOptions& options = view.options;
+  const StoreRuns& runs = view.runs;
+  const bool running = view.running;
   fmt::print("  \"runs\": [");
   bool first = true;
   for (const std::size_t r : view.selected) {
@@ -266,7 +278,17 @@ void print_json(const StatusView& view) {
         record.status == RunStatus::failed ? json_string(record.failure_reason) : "null");
     first = false;
   }
-  fmt::print("{}]\n}}\n", first ? "" : "\n  ");
+  fmt::print("{}]\n", first ? "" : "\n  ");
+}
+
+// One JSON object: the summary, the timing, the groups and the runs.
+void print_json(const StatusView& view) {
+  fmt::print("{{\n");
+  print_json_summary(view);
+  print_json_timing(view);
+  print_json_groups(view);
+  print_json_runs(view);
+  fmt::print("}}\n");
 }
 
 void print_timing(const StatusView& view) {

@@ -3,6 +3,7 @@
 // Physical ranges are the kernel's (kernel::validate in kernel/scene.cpp holds each range
 // once): every value is checked by validating a default scene in which only that value is
 // replaced, and the kernel's "what is expected" is reported at the value's line and column.
+// The keys of each section, their order and their checks: engine/campaign/campaign_keys.hpp.
 
 #include "engine/campaign/campaign.hpp"
 
@@ -14,55 +15,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/campaign/campaign_keys.hpp"
 #include "engine/campaign/yaml_fields.hpp"
 #include "kernel/scene.hpp"
 #include "kernel/stability.hpp"
 
 namespace orowan::engine {
 namespace {
-
-// The kernel's complaint about a value, without its "name = value: " prefix (the campaign error
-// names the key and value itself), or nothing if the kernel accepts it.
-std::optional<std::string> kernel_expectation(const std::function<void()>& validate) {
-  try {
-    validate();
-  } catch (const std::invalid_argument& error) {
-    const std::string_view message = error.what();
-    const std::size_t colon = message.find(": ");
-    return std::string(colon == std::string_view::npos ? message : message.substr(colon + 2));
-  }
-  return std::nullopt;
-}
-
-// Checks one field of a default scene through kernel::validate (time-step bound left out: it
-// is checked once against the whole grid, see check_time_step_bound).
-template <typename T>
-RangeCheck<T> scene_check(std::function<void(kernel::Scene&, T)> set) {
-  return [set](const T& value) {
-    return kernel_expectation([&] {
-      kernel::Scene scene;
-      set(scene, value);
-      kernel::validate(scene, /*allow_unstable_time_step=*/true);
-    });
-  };
-}
-
-RangeCheck<double> shear_check(std::function<void(kernel::ShearSettings&, double)> set) {
-  return [set](const double& value) {
-    return kernel_expectation([&] {
-      kernel::ShearSettings settings;
-      set(settings, value);
-      kernel::validate(settings);
-    });
-  };
-}
-
-RangeCheck<long> at_least(long minimum) {
-  return [minimum](const long& value) -> std::optional<std::string> {
-    if (value >= minimum) return std::nullopt;
-    return fmt::format("must be >= {}", minimum);
-  };
-}
 
 // Campaign names end up in file names, HDF5 attributes and job names.
 std::optional<std::string> check_name(const std::string& name) {
@@ -74,145 +33,104 @@ std::optional<std::string> check_name(const std::string& name) {
   return "must consist of letters, digits, '_', '-' and '.'";
 }
 
-const std::vector<ExpectedKey> top_keys = {
-    {"name", "the campaign's name (letters, digits, '_', '-', '.')"},
-    {"store", "the path of the HDF5 store, relative to the working directory"},
-    {"material", "a map: density, diameter, youngs_modulus, poisson_ratio"},
-    {"time_step", "the time step dt [s], or a map: max, policy (fixed or stable), safety"},
-    {"protocol",
-     "a map: relaxation_steps, shear_steps, record_interval, checkpoint_interval and, "
-     "optionally, adaptive_stop and snapshot_interval"},
-    {"grid", "a map: sizes, alpha, shear_rate, friction, restitution (or a list of such maps)"},
-};
+// What a key of `table` is, for the errors of a missing key: nested sections list their keys.
+template <class Key>
+std::string described(const Key& key) {
+  if constexpr (Key::nested) {
+    using Nested = typename Key::Value;
+    return fmt::format("a map: {} ({})", key_names(keys_of(std::type_identity<Nested>{})),
+                       key.description);
+  } else {
+    return std::string(key.description);
+  }
+}
+
+template <class Table>
+std::vector<ExpectedKey> expected_keys(const Table& table) {
+  std::vector<ExpectedKey> expected;
+  for_each_key(table, [&](const auto& key) {
+    expected.push_back({key.name, described(key), std::decay_t<decltype(key)>::optional});
+  });
+  return expected;
+}
+
+// "a map: relaxation_steps, ... and, optionally, adaptive_stop and snapshot_interval".
+template <class Table>
+std::string map_of(const Table& table) {
+  std::string required, optional;
+  for_each_key(table, [&](const auto& key) {
+    if (std::decay_t<decltype(key)>::optional) {
+      optional += (optional.empty() ? "" : " and ") + std::string(key.name);
+    } else {
+      required += (required.empty() ? "" : ", ") + std::string(key.name);
+    }
+  });
+  return "a map: " + required + (optional.empty() ? "" : " and, optionally, " + optional);
+}
+
+std::vector<ExpectedKey> top_keys() {
+  return {
+      {"name", "the campaign's name (letters, digits, '_', '-', '.')"},
+      {"store", "the path of the HDF5 store, relative to the working directory"},
+      {"material", map_of(material_keys)},
+      {"time_step", "the time step dt [s], or a map: max, policy (fixed or stable), safety"},
+      {"protocol", map_of(protocol_keys)},
+      {"grid", map_of(grid_lists) + " (or a list of such maps)"},
+  };
+}
 const std::vector<ExpectedKey> time_step_keys = {
     {"max", "the largest time step of any run [s]"},
     {"policy", "fixed (every run at max) or stable (each run below its stability bounds)"},
     {"safety", "stable: the fraction of each stability bound a run may take, in (0, 1]", true},
 };
-const std::vector<ExpectedKey> material_keys = {
-    {"density", "rho [kg/m^3], > 0"},
-    {"diameter", "d [m], > 0"},
-    {"youngs_modulus", "E [Pa], > 0"},
-    {"poisson_ratio", "nu, in (-1, 0.5)"},
-};
-const std::vector<ExpectedKey> protocol_keys = {
-    {"relaxation_steps", "steps of every relaxation (mu_p = 0), >= 1"},
-    {"shear_steps", "steps of every shear run, >= 1"},
-    {"record_interval", "steps between two recorded observables, in [1, shear_steps]"},
-    {"checkpoint_interval", "steps between two checkpoints of a running run, >= 1"},
-    {"adaptive_stop",
-     "a map: target_relative_error, min_strain, check_interval, window_fraction (optional: "
-     "without it every shear run takes shear_steps)",
-     /*optional=*/true},
-    {"snapshot_interval",
-     "steps between two stored configurations of a shear run, a multiple of record_interval "
-     "(optional: without it no snapshots are kept)",
-     /*optional=*/true},
-};
-const std::vector<ExpectedKey> adaptive_stop_keys = {
-    {"target_relative_error",
-     "the relative standard error of mu_b at which a run stops, in (0, 1)"},
-    {"min_strain", "the shear strain before which a run never stops, >= 0"},
-    {"check_interval", "steps between two stopping checks, a multiple of record_interval"},
-    {"window_fraction",
-     "the final fraction of the series averaged (the reducer's --window), in (0, 1]"},
-};
-const std::vector<ExpectedKey> grid_keys = {
-    {"sizes", "a list of [N_x, N_y]"},
-    {"alpha", "a list of overlaps in units of d"},
-    {"shear_rate", "a list of shear rates [1/s]"},
-    {"friction", "a list of friction coefficients mu_p"},
-    {"restitution", "a list of nominal restitution coefficients e"},
-};
+
+template <class T>
+T read_value(const YamlFields& fields, const YAML::Node& node, const std::string& key,
+             KeyCheck<T> check, const Protocol& protocol) {
+  const auto checked = [&](const T& value) -> std::optional<std::string> {
+    return check ? check(value, protocol) : std::nullopt;
+  };
+  if constexpr (std::is_same_v<T, long>) {
+    return fields.whole_number(node, key, checked);
+  } else {
+    return fields.number(node, key, checked);
+  }
+}
+
+// Reads the map `node` at `path` into `section`, key by key in the table's order (each check
+// sees the protocol keys read before it: `protocol` may be `section` itself).
+template <class Section, class Table>
+void read_keys(const YamlFields& fields, const YAML::Node& node, const std::string& path,
+               const Table& table, Section& section, const Protocol& protocol) {
+  fields.require_keys(node, path, expected_keys(table));
+  for_each_key(table, [&](const auto& key) {
+    using Key = std::decay_t<decltype(key)>;
+    using Value = typename Key::Value;
+    const YAML::Node value_node = node[std::string(key.name)];
+    if constexpr (Key::optional) {
+      if (!value_node) return;
+    }
+    const std::string key_path = YamlFields::member(path, key.name);
+    if constexpr (Key::nested) {
+      Value nested;
+      read_keys(fields, value_node, key_path, keys_of(std::type_identity<Value>{}), nested,
+                protocol);
+      section.*key.member = nested;
+    } else {
+      section.*key.member = read_value<Value>(fields, value_node, key_path, key.check, protocol);
+    }
+  });
+}
 
 kernel::Material read_material(const YamlFields& fields, const YAML::Node& node) {
-  fields.require_keys(node, "material", material_keys);
   kernel::Material material;
-  material.density =
-      fields.number(node["density"], "material.density",
-                    scene_check<double>([](auto& s, double v) { s.material.density = v; }));
-  material.diameter =
-      fields.number(node["diameter"], "material.diameter",
-                    scene_check<double>([](auto& s, double v) { s.material.diameter = v; }));
-  material.youngs_modulus =
-      fields.number(node["youngs_modulus"], "material.youngs_modulus",
-                    scene_check<double>([](auto& s, double v) { s.material.youngs_modulus = v; }));
-  material.poisson_ratio =
-      fields.number(node["poisson_ratio"], "material.poisson_ratio",
-                    scene_check<double>([](auto& s, double v) { s.material.poisson_ratio = v; }));
+  read_keys(fields, node, "material", material_keys, material, Protocol{});
   return material;
 }
 
-// A number in the open interval (low, high), or (low, high] if `high_included`.
-RangeCheck<double> within(double low, double high, bool high_included) {
-  return [=](const double& value) -> std::optional<std::string> {
-    if (value > low && (value < high || (high_included && value == high))) return std::nullopt;
-    return fmt::format("must be in ({}, {}{}", low, high, high_included ? "]" : ")");
-  };
-}
-
-AdaptiveStop read_adaptive_stop(const YamlFields& fields, const YAML::Node& node,
-                                const Protocol& protocol) {
-  const std::string key = "protocol.adaptive_stop";
-  fields.require_keys(node, key, adaptive_stop_keys);
-  AdaptiveStop stop;
-  stop.target_relative_error =
-      fields.number(node["target_relative_error"], key + ".target_relative_error",
-                    within(0.0, 1.0, /*high_included=*/false));
-  stop.min_strain = fields.number(node["min_strain"], key + ".min_strain",
-                                  [](const double& value) -> std::optional<std::string> {
-                                    if (value >= 0.0) return std::nullopt;
-                                    return "must be >= 0";
-                                  });
-  const long record_interval = protocol.record_interval;
-  stop.check_interval = fields.whole_number(
-      node["check_interval"], key + ".check_interval",
-      [record_interval](const long& value) -> std::optional<std::string> {
-        if (value >= 1 && value % record_interval == 0) return std::nullopt;
-        return fmt::format(
-            "must be a positive multiple of protocol.record_interval = {} (checks read the "
-            "recorded series)",
-            record_interval);
-      });
-  stop.window_fraction = fields.number(node["window_fraction"], key + ".window_fraction",
-                                       within(0.0, 1.0, /*high_included=*/true));
-  return stop;
-}
-
 Protocol read_protocol(const YamlFields& fields, const YAML::Node& node) {
-  fields.require_keys(node, "protocol", protocol_keys);
   Protocol protocol;
-  protocol.relaxation_steps =
-      fields.whole_number(node["relaxation_steps"], "protocol.relaxation_steps", at_least(1));
-  protocol.shear_steps =
-      fields.whole_number(node["shear_steps"], "protocol.shear_steps", at_least(1));
-  const long shear_steps = protocol.shear_steps;
-  protocol.record_interval = fields.whole_number(
-      node["record_interval"], "protocol.record_interval",
-      [shear_steps](const long& value) -> std::optional<std::string> {
-        if (value >= 1 && value <= shear_steps) return std::nullopt;
-        return fmt::format(
-            "must be in [1, protocol.shear_steps = {}] (every shear run records at least once)",
-            shear_steps);
-      });
-  protocol.checkpoint_interval =
-      fields.whole_number(node["checkpoint_interval"], "protocol.checkpoint_interval", at_least(1));
-  if (node["adaptive_stop"]) {
-    protocol.adaptive_stop = read_adaptive_stop(fields, node["adaptive_stop"], protocol);
-  }
-  if (node["snapshot_interval"]) {
-    const long record_interval = protocol.record_interval;
-    protocol.snapshot_interval = fields.whole_number(
-        node["snapshot_interval"], "protocol.snapshot_interval",
-        [record_interval, shear_steps](const long& value) -> std::optional<std::string> {
-          if (value >= 1 && value % record_interval == 0 && value <= shear_steps)
-            return std::nullopt;
-          return fmt::format(
-              "must be a positive multiple of protocol.record_interval = {}, at most "
-              "protocol.shear_steps = {} (a snapshot falls on a recorded step)",
-              record_interval, shear_steps);
-        });
-  }
+  read_keys(fields, node, "protocol", protocol_keys, protocol, protocol);
   return protocol;
 }
 
@@ -226,14 +144,16 @@ std::vector<std::array<int, 2>> read_sizes(const YamlFields& fields, const YAML:
     if (!pair.IsSequence() || pair.size() != 2) {
       fields.fail(pair, key, "expected [N_x, N_y]: columns and (even) mobile rows");
     }
-    const int cells_x = static_cast<int>(
-        fields.whole_number(pair[0], key + ".N_x", scene_check<long>([](auto& s, long v) {
-                              s.shape.cells_x = static_cast<int>(std::clamp<long>(v, -1, 1L << 30));
-                            })));
-    const int rows = static_cast<int>(
-        fields.whole_number(pair[1], key + ".N_y", scene_check<long>([](auto& s, long v) {
-                              s.shape.rows = static_cast<int>(std::clamp<long>(v, -1, 1L << 30));
-                            })));
+    const int cells_x = static_cast<int>(fields.whole_number(pair[0], key + ".N_x", [](long v) {
+      return kernel_scene_expectation([v](kernel::Scene& s) {
+        s.shape.cells_x = static_cast<int>(std::clamp<long>(v, -1, 1L << 30));
+      });
+    }));
+    const int rows = static_cast<int>(fields.whole_number(pair[1], key + ".N_y", [](long v) {
+      return kernel_scene_expectation([v](kernel::Scene& s) {
+        s.shape.rows = static_cast<int>(std::clamp<long>(v, -1, 1L << 30));
+      });
+    }));
     const std::array<int, 2> size = {cells_x, rows};
     for (std::size_t j = 0; j < sizes.size(); ++j) {
       if (sizes[j] == size) {
@@ -248,28 +168,30 @@ std::vector<std::array<int, 2>> read_sizes(const YamlFields& fields, const YAML:
 }
 
 Grid read_grid(const YamlFields& fields, const YAML::Node& node, const std::string& key) {
-  fields.require_keys(node, key, grid_keys);
+  std::vector<ExpectedKey> expected;
+  for_each_key(grid_lists, [&](const auto& list) {
+    expected.push_back({list.name, std::string(list.description)});
+  });
+  fields.require_keys(node, key, expected);
   Grid grid;
-  grid.sizes = read_sizes(fields, node["sizes"], key + ".sizes");
-  grid.alpha =
-      fields.number_list(node["alpha"], key + ".alpha",
-                         scene_check<double>([](auto& s, double v) { s.shape.alpha = v; }));
-  grid.shear_rate =
-      fields.number_list(node["shear_rate"], key + ".shear_rate",
-                         shear_check([](kernel::ShearSettings& s, double v) { s.shear_rate = v; }));
-  grid.friction =
-      fields.number_list(node["friction"], key + ".friction",
-                         shear_check([](kernel::ShearSettings& s, double v) { s.friction = v; }));
-  grid.restitution =
-      fields.number_list(node["restitution"], key + ".restitution",
-                         scene_check<double>([](auto& s, double v) { s.restitution = v; }));
+  for_each_key(grid_lists, [&](const auto& list) {
+    const YAML::Node list_node = node[std::string(list.name)];
+    const std::string list_key = YamlFields::member(key, list.name);
+    if constexpr (std::is_same_v<std::decay_t<decltype(list)>, GridList<std::array<int, 2>>>) {
+      grid.*list.member = read_sizes(fields, list_node, list_key);
+    } else {
+      grid.*list.member = fields.number_list(list_node, list_key, [&](const double& value) {
+        return list.check(value, Protocol{});
+      });
+    }
+  });
   return grid;
 }
 
 // `grid:` one map, or a list of maps (grid[0], grid[1], ...) whose products are joined.
 std::vector<Grid> read_grids(const YamlFields& fields, const YAML::Node& node) {
   if (!node.IsSequence()) return {read_grid(fields, node, "grid")};
-  fields.require_list(node, "grid", "grid maps (sizes, alpha, shear_rate, friction, restitution)");
+  fields.require_list(node, "grid", "grid maps (" + key_names(grid_lists) + ")");
   std::vector<Grid> grids;
   for (std::size_t i = 0; i < node.size(); ++i) {
     grids.push_back(read_grid(fields, node[i], YamlFields::element("grid", i)));
@@ -278,8 +200,9 @@ std::vector<Grid> read_grids(const YamlFields& fields, const YAML::Node& node) {
 }
 
 TimeStep read_time_step(const YamlFields& fields, const YAML::Node& node) {
-  const RangeCheck<double> positive_time_step =
-      scene_check<double>([](auto& s, double v) { s.time_step = v; });
+  const RangeCheck<double> positive_time_step = [](const double& value) {
+    return key_check::time_step(value, Protocol{});
+  };
   TimeStep time_step;
   if (!node.IsMap()) {
     time_step.max = fields.number(node, "time_step", positive_time_step);
@@ -296,7 +219,9 @@ TimeStep read_time_step(const YamlFields& fields, const YAML::Node& node) {
   time_step.policy = policy == "stable" ? TimeStepPolicy::stable : TimeStepPolicy::fixed;
   if (node["safety"]) {
     time_step.safety =
-        fields.number(node["safety"], "time_step.safety", within(0.0, 1.0, /*high_included=*/true));
+        fields.number(node["safety"], "time_step.safety", [](const double& value) {
+          return key_check::time_step_safety(value, Protocol{});
+        });
   }
   return time_step;
 }
@@ -361,7 +286,7 @@ Campaign parse_campaign(const std::string& yaml_text, const std::string& source_
   } catch (const YAML::ParserException& error) {
     fields.fail(error.mark, "(document)", "YAML syntax error", error.msg);
   }
-  fields.require_keys(root, "", top_keys);
+  fields.require_keys(root, "", top_keys());
 
   Campaign campaign;
   campaign.source_path = source_path;

@@ -6,6 +6,8 @@
 #include <optional>
 #include <set>
 
+#include "engine/campaign/campaign_keys.hpp"
+
 namespace orowan::engine {
 namespace {
 
@@ -25,25 +27,50 @@ std::string show(const TimeStep& time_step) {
   if (time_step.policy == TimeStepPolicy::fixed) return fmt::format("{}", time_step.max);
   return fmt::format("{{max: {}, policy: stable, safety: {}}}", time_step.max, time_step.safety);
 }
-std::string show(const std::optional<long>& snapshot_interval) {
-  if (!snapshot_interval) return "none (no snapshots)";
-  return fmt::format("{}", *snapshot_interval);
-}
-std::string show(const std::optional<AdaptiveStop>& stop) {
-  if (!stop) return "none (fixed-length runs)";
-  return fmt::format(
-      "{{target_relative_error: {}, min_strain: {}, check_interval: {}, window_fraction: {}}}",
-      stop->target_relative_error, stop->min_strain, stop->check_interval, stop->window_fraction);
+
+// A key's value as the messages show it: a nested section as "{key: value, ...}", an absent
+// optional key by the table's words for it.
+template <class Key, class T>
+std::string show_value(const Key& key, const T& value) {
+  if constexpr (Key::optional) {
+    if (!value) return std::string(key.absent);
+    if constexpr (Key::nested) {
+      std::string shown;
+      const auto& nested = *value;
+      for_each_key(keys_of(std::type_identity<typename Key::Value>{}), [&](const auto& inner) {
+        shown += fmt::format("{}{}: {}", shown.empty() ? "" : ", ", inner.name,
+                             show_value(inner, nested.*inner.member));
+      });
+      return "{" + shown + "}";
+    } else {
+      return show(*value);
+    }
+  } else {
+    return show(value);
+  }
 }
 
 // Collects the first difference of the fixed parameters (a different campaign).
 class FixedParameters {
  public:
   template <typename T>
-  void compare(const char* key, const T& stored, const T& requested) {
+  void compare(const std::string& key, const T& stored, const T& requested) {
     if (difference_ || stored == requested) return;
     difference_ =
         fmt::format("{}: the store holds {}, the file says {}", key, show(stored), show(requested));
+  }
+  // Every key of `table` that the table holds fixed on resume, as "<section>.<key>".
+  template <class Table, class Section>
+  void compare_keys(std::string_view section_name, const Table& table, const Section& stored,
+                    const Section& requested) {
+    for_each_key(table, [&](const auto& key) {
+      if (difference_ || key.on_resume != OnResume::fixed) return;
+      const auto& a = stored.*key.member;
+      const auto& b = requested.*key.member;
+      if (a == b) return;
+      difference_ = fmt::format("{}.{}: the store holds {}, the file says {}", section_name,
+                                key.name, show_value(key, a), show_value(key, b));
+    });
   }
   const std::optional<std::string>& difference() const { return difference_; }
 
@@ -90,27 +117,11 @@ const char* to_string(CampaignRelation relation) {
 CampaignComparison compare_campaigns(const Campaign& stored, const Campaign& requested) {
   FixedParameters fixed;
   fixed.compare("name", stored.name, requested.name);
-  fixed.compare("material.density", stored.material.density, requested.material.density);
-  fixed.compare("material.diameter", stored.material.diameter, requested.material.diameter);
-  fixed.compare("material.youngs_modulus", stored.material.youngs_modulus,
-                requested.material.youngs_modulus);
-  fixed.compare("material.poisson_ratio", stored.material.poisson_ratio,
-                requested.material.poisson_ratio);
+  fixed.compare_keys("material", material_keys, stored.material, requested.material);
   fixed.compare("time_step", stored.time_step, requested.time_step);
-  fixed.compare("protocol.relaxation_steps", stored.protocol.relaxation_steps,
-                requested.protocol.relaxation_steps);
-  fixed.compare("protocol.shear_steps", stored.protocol.shear_steps,
-                requested.protocol.shear_steps);
-  fixed.compare("protocol.record_interval", stored.protocol.record_interval,
-                requested.protocol.record_interval);
-  fixed.compare("protocol.checkpoint_interval", stored.protocol.checkpoint_interval,
-                requested.protocol.checkpoint_interval);
-  // Where runs stop is part of their results: another rule is another campaign.
-  fixed.compare("protocol.adaptive_stop", stored.protocol.adaptive_stop,
-                requested.protocol.adaptive_stop);
-  // The snapshots a store holds are laid out by their interval when it is created.
-  fixed.compare("protocol.snapshot_interval", stored.protocol.snapshot_interval,
-                requested.protocol.snapshot_interval);
+  // Where runs stop is part of their results (adaptive_stop: another rule is another
+  // campaign); the snapshots a store holds are laid out by their interval when it is created.
+  fixed.compare_keys("protocol", protocol_keys, stored.protocol, requested.protocol);
   if (fixed.difference()) {
     return {CampaignRelation::foreign,
             *fixed.difference() + " (only new grid values may be added to a stored campaign)"};
@@ -128,11 +139,11 @@ CampaignComparison compare_campaigns(const Campaign& stored, const Campaign& req
     const Grid& a = stored.grids[g];
     const Grid& b = requested.grids[g];
     const std::string key = one_grid ? "grid" : fmt::format("grid[{}]", g);
-    lists.emplace_back(key + ".sizes", compare_list(a.sizes, b.sizes));
-    lists.emplace_back(key + ".alpha", compare_list(a.alpha, b.alpha));
-    lists.emplace_back(key + ".shear_rate", compare_list(a.shear_rate, b.shear_rate));
-    lists.emplace_back(key + ".friction", compare_list(a.friction, b.friction));
-    lists.emplace_back(key + ".restitution", compare_list(a.restitution, b.restitution));
+    // Every grid list may gain values (campaign_keys.hpp: OnResume::gain_values).
+    for_each_key(grid_lists, [&](const auto& list) {
+      lists.emplace_back(key + "." + std::string(list.name),
+                         compare_list(a.*list.member, b.*list.member));
+    });
   }
   for (std::size_t g = stored.grids.size(); g < requested.grids.size(); ++g) {
     lists.emplace_back(fmt::format("grid[{}]", g),

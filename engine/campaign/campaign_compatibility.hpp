@@ -8,6 +8,7 @@
 //   foreign    anything else (another material, time step, protocol -- adaptive stopping
 //              settings included, or their presence -- or name, or a grid value of the store
 //              missing from the file): refuse, and say why.
+// What may change is declared with each key (engine/campaign/campaign_keys.hpp: OnResume).
 // The store keeps the YAML text of its campaign (/campaign/yaml); the store calls
 // compare_with_stored with it before any run starts.
 

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <vector>
 
+#include "engine/campaign/campaign_keys.hpp"
+
 namespace orowan::engine {
 namespace {
 
@@ -21,33 +23,42 @@ void add(std::string& text, std::string_view key, long value) {
   text += fmt::format("{} {}\n", key, value);
 }
 
-void add_material(std::string& text, const kernel::Material& material) {
-  add(text, "density", material.density);
-  add(text, "diameter", material.diameter);
-  add(text, "youngs_modulus", material.youngs_modulus);
-  add(text, "poisson_ratio", material.poisson_ratio);
+// The keys of `table` whose identity is one of `identities`, in the table's order; optional
+// keys only when set (so that adding one kept the ids and hashes from before it), nested
+// sections by their own keys.
+template <class Section, class Table>
+void add_keys(std::string& text, const Table& table, const Section& section,
+              std::initializer_list<Identity> identities) {
+  for_each_key(table, [&](const auto& key) {
+    using Key = std::decay_t<decltype(key)>;
+    if (std::find(identities.begin(), identities.end(), key.identity) == identities.end()) return;
+    const auto& value = section.*key.member;
+    if constexpr (Key::optional) {
+      if (!value) return;
+      if constexpr (Key::nested) {
+        add_keys(text, keys_of(std::type_identity<typename Key::Value>{}), *value, identities);
+      } else {
+        add(text, key.identity_name, *value);
+      }
+    } else {
+      add(text, key.identity_name, value);
+    }
+  });
 }
+
+constexpr std::initializer_list<Identity> every_identity = {
+    Identity::every_run, Identity::shear_runs, Identity::campaign_only};
 
 // Everything a relaxed state depends on.
 void add_relaxation(std::string& text, const kernel::Scene& scene, const Protocol& protocol) {
-  add_material(text, scene.material);
+  add_keys(text, material_keys, scene.material, every_identity);
   add(text, "N_x", static_cast<long>(scene.shape.cells_x));
   add(text, "N_y", static_cast<long>(scene.shape.rows));
   add(text, "alpha", scene.shape.alpha);
   add(text, "restitution", scene.restitution);
   add(text, "time_step", scene.time_step);
   add(text, "skin_fraction", scene.skin_fraction);
-  add(text, "relaxation_steps", protocol.relaxation_steps);
-}
-
-// The adaptive stopping settings decide where a shear run ends. They are added only when set,
-// so that the ids of fixed-length runs are those they always had.
-void add_adaptive_stop(std::string& text, const std::optional<AdaptiveStop>& stop) {
-  if (!stop) return;
-  add(text, "adaptive_target_relative_error", stop->target_relative_error);
-  add(text, "adaptive_min_strain", stop->min_strain);
-  add(text, "adaptive_check_interval", stop->check_interval);
-  add(text, "adaptive_window_fraction", stop->window_fraction);
+  add_keys(text, protocol_keys, protocol, {Identity::every_run});
 }
 
 template <typename T>
@@ -91,9 +102,7 @@ std::string shear_identity_text(const kernel::Scene& scene, const kernel::ShearS
   add_relaxation(text, scene, protocol);
   add(text, "shear_rate", shear.shear_rate);
   add(text, "friction", shear.friction);
-  add(text, "shear_steps", protocol.shear_steps);
-  add(text, "record_interval", protocol.record_interval);
-  add_adaptive_stop(text, protocol.adaptive_stop);
+  add_keys(text, protocol_keys, protocol, {Identity::shear_runs});
   return text;
 }
 
@@ -109,31 +118,21 @@ std::string shear_id(const kernel::Scene& scene, const kernel::ShearSettings& sh
 std::string campaign_identity_text(const Campaign& campaign) {
   std::string text = "orowan-campaign 1\n";
   text += fmt::format("name {}\n", campaign.name);
-  add_material(text, campaign.material);
+  add_keys(text, material_keys, campaign.material, every_identity);
   // A fixed time step is written as it always was, so those campaigns keep their hashes.
   add(text, "time_step", campaign.time_step.max);
   if (campaign.time_step.policy == TimeStepPolicy::stable) {
     text += "time_step_policy stable\n";
     add(text, "time_step_safety", campaign.time_step.safety);
   }
-  add(text, "relaxation_steps", campaign.protocol.relaxation_steps);
-  add(text, "shear_steps", campaign.protocol.shear_steps);
-  add(text, "record_interval", campaign.protocol.record_interval);
-  add(text, "checkpoint_interval", campaign.protocol.checkpoint_interval);
-  add_adaptive_stop(text, campaign.protocol.adaptive_stop);
-  // Added only when set, so that campaigns without snapshots keep their hashes. Snapshots do
-  // not change what a run computes, only what is kept of it, so they stay out of run ids.
-  if (campaign.protocol.snapshot_interval) {
-    add(text, "snapshot_interval", *campaign.protocol.snapshot_interval);
-  }
+  // Every protocol key, those that stay out of run ids too (campaign_keys.hpp).
+  add_keys(text, protocol_keys, campaign.protocol, every_identity);
   for (std::size_t g = 0; g < campaign.grids.size(); ++g) {
     const Grid& grid = campaign.grids[g];
     if (g > 0) text += fmt::format("grid {}\n", g);  // one grid hashes as it always did
-    text += "sizes" + sorted_list(grid.sizes) + "\n";
-    text += "alpha" + sorted_list(grid.alpha) + "\n";
-    text += "shear_rate" + sorted_list(grid.shear_rate) + "\n";
-    text += "friction" + sorted_list(grid.friction) + "\n";
-    text += "restitution" + sorted_list(grid.restitution) + "\n";
+    for_each_key(grid_lists, [&](const auto& list) {
+      text += std::string(list.name) + sorted_list(grid.*list.member) + "\n";
+    });
   }
   return text;
 }

@@ -11,6 +11,8 @@
 // that ran straight through. The adaptive stopping settings (protocol.adaptive_stop) enter
 // shear runs' texts, only when they are set: a fixed-length run keeps the id it always had,
 // and runs that stop by another rule have other ids.
+// Which material and protocol keys enter which text, under which name and in which order, is
+// declared with each key (engine/campaign/campaign_keys.hpp: Identity).
 // The first line names the text's version; change it (and only then) if a new input is added.
 
 #include <cstdint>

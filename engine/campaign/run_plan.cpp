@@ -16,15 +16,16 @@
 #include "engine/campaign/run_timing.hpp"
 
 namespace orowan::engine {
-namespace {}  // namespace
+namespace {
 
-RunPlan plan_runs(const Campaign& campaign) {
-  // Every shear run of every grid, each once, ordered by its relaxation's (size, alpha, e,
-  // time step: largest first), then shear rate, then mu_p.
-  struct ShearPoint {
-    std::array<int, 2> size;
-    double alpha, restitution, shear_rate, friction;
-  };
+// One shear run of a grid: a point of the product of its lists.
+struct ShearPoint {
+  std::array<int, 2> size;
+  double alpha, restitution, shear_rate, friction;
+};
+
+// Every shear run of every grid (those that several grids share more than once).
+std::vector<ShearPoint> shear_points(const Campaign& campaign) {
   std::vector<ShearPoint> points;
   for (const Grid& grid : campaign.grids) {
     for (const auto& size : grid.sizes)
@@ -34,18 +35,56 @@ RunPlan plan_runs(const Campaign& campaign) {
             for (const double friction : grid.friction)
               points.push_back({size, alpha, restitution, shear_rate, friction});
   }
+  return points;
+}
 
-  RunPlan plan;
-  std::map<std::string, std::size_t> relaxation_of_id;  // relaxation id -> plan index
-  struct Pending {
-    PlannedRun run;
-    std::array<int, 2> size;
-    double alpha, restitution, negative_time_step;
-  };
-  std::vector<Pending> relaxations;
+// The relaxation a shear run starts from, at that run's time step and scaled protocol.
+PlannedRun relaxation_run(const kernel::Scene& scene, const Protocol& protocol) {
+  PlannedRun run;
+  run.kind = RunKind::relaxation;
+  run.scene = scene;
+  run.shear = {.shear_rate = 0.0, .friction = 0.0};
+  run.steps = protocol.relaxation_steps;
+  run.record_interval = protocol.record_interval;
+  run.checkpoint_interval = protocol.checkpoint_interval;
+  run.id = relaxation_id(scene, protocol);
+  run.estimated_cost = estimated_core_seconds(run);
+  return run;
+}
+
+PlannedRun shear_run(const kernel::Scene& scene, const ShearPoint& point,
+                     const Protocol& protocol) {
+  PlannedRun run;
+  run.kind = RunKind::shear;
+  run.scene = scene;
+  run.shear = {.shear_rate = point.shear_rate, .friction = point.friction};
+  run.steps = protocol.shear_steps;
+  run.record_interval = protocol.record_interval;
+  run.checkpoint_interval = protocol.checkpoint_interval;
+  run.adaptive_stop = protocol.adaptive_stop;
+  run.snapshot_interval = protocol.snapshot_interval.value_or(0);
+  run.id = shear_id(run.scene, run.shear, protocol);
+  run.estimated_cost = estimated_core_seconds(run);
+  return run;
+}
+
+// A relaxation with what it is ordered by: (size, alpha, e, time step: largest first).
+struct PendingRelaxation {
+  PlannedRun run;
+  std::array<int, 2> size;
+  double alpha, restitution, negative_time_step;
+};
+
+// The runs of the campaign, each once, before they are ordered.
+struct UnorderedRuns {
+  std::vector<PendingRelaxation> relaxations;
   std::vector<std::pair<std::string, PlannedRun>> shear_runs;  // (relaxation id, run)
-  std::set<std::string> shear_ids;
-  for (const ShearPoint& point : points) {
+};
+
+UnorderedRuns collect_runs(const Campaign& campaign) {
+  UnorderedRuns runs;
+  std::set<std::string> relaxation_ids, shear_ids;
+  for (const ShearPoint& point : shear_points(campaign)) {
     kernel::Scene scene;
     scene.material = campaign.material;
     scene.shape = {point.size[0], point.size[1], point.alpha};
@@ -54,59 +93,61 @@ RunPlan plan_runs(const Campaign& campaign) {
     scene.time_step = timing.time_step;
     const Protocol& protocol = timing.protocol;
 
-    const std::string relaxation = relaxation_id(scene, protocol);
-    if (!relaxation_of_id.contains(relaxation)) {
-      relaxation_of_id[relaxation] = 0;
-      PlannedRun run;
-      run.kind = RunKind::relaxation;
-      run.scene = scene;
-      run.shear = {.shear_rate = 0.0, .friction = 0.0};
-      run.steps = protocol.relaxation_steps;
-      run.record_interval = protocol.record_interval;
-      run.checkpoint_interval = protocol.checkpoint_interval;
-      run.id = relaxation;
-      run.estimated_cost = estimated_core_seconds(run);
-      relaxations.push_back({run, point.size, point.alpha, point.restitution, -timing.time_step});
+    PlannedRun relaxation = relaxation_run(scene, protocol);
+    const std::string starts_from = relaxation.id;
+    if (relaxation_ids.insert(starts_from).second) {
+      runs.relaxations.push_back(
+          {std::move(relaxation), point.size, point.alpha, point.restitution, -timing.time_step});
     }
-    PlannedRun run;
-    run.kind = RunKind::shear;
-    run.scene = scene;
-    run.shear = {.shear_rate = point.shear_rate, .friction = point.friction};
-    run.steps = protocol.shear_steps;
-    run.record_interval = protocol.record_interval;
-    run.checkpoint_interval = protocol.checkpoint_interval;
-    run.adaptive_stop = protocol.adaptive_stop;
-    run.snapshot_interval = protocol.snapshot_interval.value_or(0);
-    run.id = shear_id(run.scene, run.shear, protocol);
-    run.estimated_cost = estimated_core_seconds(run);
-    if (shear_ids.insert(run.id).second) shear_runs.emplace_back(relaxation, run);
+    PlannedRun run = shear_run(scene, point, protocol);
+    if (shear_ids.insert(run.id).second) runs.shear_runs.emplace_back(starts_from, run);
   }
+  return runs;
+}
 
-  std::sort(relaxations.begin(), relaxations.end(), [](const Pending& a, const Pending& b) {
-    return std::tie(a.size, a.alpha, a.restitution, a.negative_time_step) <
-           std::tie(b.size, b.alpha, b.restitution, b.negative_time_step);
-  });
-  for (Pending& pending : relaxations) {
+// Relaxations first, by (size, alpha, e, time step: largest first); then the shear runs by
+// their relaxation, shear rate and mu_p, each pointing at its relaxation.
+RunPlan ordered_plan(UnorderedRuns runs) {
+  RunPlan plan;
+  std::sort(runs.relaxations.begin(), runs.relaxations.end(),
+            [](const PendingRelaxation& a, const PendingRelaxation& b) {
+              return std::tie(a.size, a.alpha, a.restitution, a.negative_time_step) <
+                     std::tie(b.size, b.alpha, b.restitution, b.negative_time_step);
+            });
+  std::map<std::string, std::size_t> relaxation_of_id;  // relaxation id -> plan index
+  for (PendingRelaxation& pending : runs.relaxations) {
     pending.run.relaxation_index = plan.runs.size();
     relaxation_of_id[pending.run.id] = plan.runs.size();
     plan.runs.push_back(pending.run);
   }
   plan.relaxation_count = plan.runs.size();
-  for (auto& [relaxation, run] : shear_runs) run.relaxation_index = relaxation_of_id.at(relaxation);
-  std::stable_sort(shear_runs.begin(), shear_runs.end(), [](const auto& a, const auto& b) {
-    const PlannedRun& x = a.second;
-    const PlannedRun& y = b.second;
-    return std::tie(x.relaxation_index, x.shear.shear_rate, x.shear.friction) <
-           std::tie(y.relaxation_index, y.shear.shear_rate, y.shear.friction);
-  });
-  for (auto& entry : shear_runs) plan.runs.push_back(std::move(entry.second));
+  for (auto& [relaxation, run] : runs.shear_runs)
+    run.relaxation_index = relaxation_of_id.at(relaxation);
+  std::stable_sort(runs.shear_runs.begin(), runs.shear_runs.end(),
+                   [](const auto& a, const auto& b) {
+                     const PlannedRun& x = a.second;
+                     const PlannedRun& y = b.second;
+                     return std::tie(x.relaxation_index, x.shear.shear_rate, x.shear.friction) <
+                            std::tie(y.relaxation_index, y.shear.shear_rate, y.shear.friction);
+                   });
+  for (auto& entry : runs.shear_runs) plan.runs.push_back(std::move(entry.second));
+  return plan;
+}
 
-  // Runs that several grids share were joined above, so ids are distinct unless two
-  // different runs hash alike, which would be a bug here.
+// Runs that several grids share were joined, so ids are distinct unless two different runs
+// hash alike, which would be a bug here.
+void check_distinct_ids(const RunPlan& plan) {
   std::set<std::string> ids;
   for (const PlannedRun& run : plan.runs) {
     if (!ids.insert(run.id).second) throw std::logic_error("plan_runs: duplicate run id " + run.id);
   }
+}
+
+}  // namespace
+
+RunPlan plan_runs(const Campaign& campaign) {
+  RunPlan plan = ordered_plan(collect_runs(campaign));
+  check_distinct_ids(plan);
   return plan;
 }
 

@@ -25,7 +25,7 @@ using RangeCheck = std::function<std::optional<std::string>(const T&)>;
 // One key of a YAML map that the schema expects, and what it is (for "missing key" errors).
 struct ExpectedKey {
   std::string_view name;
-  std::string_view description;  // e.g. "a number > 0 [kg/m^3]"
+  std::string description;  // e.g. "a number > 0 [kg/m^3]"
   bool optional = false;         // may be left out (require_keys does not ask for it)
 };
 

@@ -3,17 +3,44 @@
 #include <cstdint>
 #include <string>
 
+#include "engine/campaign/campaign_keys.hpp"
 #include "store/store_layout.hpp"
 
 namespace orowan::engine {
+namespace {
+
+void write_value(const hdf5::Object& group, const char* name, double value) {
+  hdf5::write_attribute(group, name, value);
+}
+void write_value(const hdf5::Object& group, const char* name, long value) {
+  hdf5::write_attribute(group, name, std::int64_t{value});
+}
+
+// Every key of `table` under its attribute name; optional keys (and nested sections) only
+// when set.
+template <class Table, class Section>
+void write_keys(const hdf5::Object& group, const Table& table, const Section& section) {
+  for_each_key(table, [&](const auto& key) {
+    using Key = std::decay_t<decltype(key)>;
+    const auto& value = section.*key.member;
+    if constexpr (Key::optional) {
+      if (!value) return;
+      if constexpr (Key::nested) {
+        write_keys(group, keys_of(std::type_identity<typename Key::Value>{}), *value);
+      } else {
+        write_value(group, key.attribute, *value);
+      }
+    } else {
+      write_value(group, key.attribute, value);
+    }
+  });
+}
+
+}  // namespace
 
 void write_campaign_attributes(const hdf5::Object& group, const Campaign& campaign) {
   namespace attribute = store_layout::campaign_attribute;
-  const kernel::Material& material = campaign.material;
-  hdf5::write_attribute(group, attribute::density, material.density);
-  hdf5::write_attribute(group, attribute::diameter, material.diameter);
-  hdf5::write_attribute(group, attribute::youngs_modulus, material.youngs_modulus);
-  hdf5::write_attribute(group, attribute::poisson_ratio, material.poisson_ratio);
+  write_keys(group, material_keys, campaign.material);
 
   const TimeStep& time_step = campaign.time_step;
   hdf5::write_attribute(group, attribute::time_step_max, time_step.max);
@@ -22,23 +49,7 @@ void write_campaign_attributes(const hdf5::Object& group, const Campaign& campai
       std::string(time_step.policy == TimeStepPolicy::stable ? "stable" : "fixed"));
   hdf5::write_attribute(group, attribute::time_step_safety, time_step.safety);
 
-  const Protocol& protocol = campaign.protocol;
-  hdf5::write_attribute(group, attribute::relaxation_steps,
-                        std::int64_t{protocol.relaxation_steps});
-  hdf5::write_attribute(group, attribute::shear_steps, std::int64_t{protocol.shear_steps});
-  hdf5::write_attribute(group, attribute::record_interval, std::int64_t{protocol.record_interval});
-  hdf5::write_attribute(group, attribute::checkpoint_interval,
-                        std::int64_t{protocol.checkpoint_interval});
-  if (const auto& adaptive = protocol.adaptive_stop) {
-    hdf5::write_attribute(group, attribute::target_relative_error, adaptive->target_relative_error);
-    hdf5::write_attribute(group, attribute::min_strain, adaptive->min_strain);
-    hdf5::write_attribute(group, attribute::check_interval, std::int64_t{adaptive->check_interval});
-    hdf5::write_attribute(group, attribute::window_fraction, adaptive->window_fraction);
-  }
-  if (protocol.snapshot_interval) {
-    hdf5::write_attribute(group, attribute::snapshot_interval,
-                          std::int64_t{*protocol.snapshot_interval});
-  }
+  write_keys(group, protocol_keys, campaign.protocol);
 }
 
 }  // namespace orowan::engine

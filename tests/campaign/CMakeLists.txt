@@ -5,5 +5,6 @@ add_executable(campaign_tests ${OROWAN_CAMPAIGN_TEST_SOURCES})
 target_link_libraries(campaign_tests PRIVATE orowan_engine GTest::gtest_main)
 # The shipped campaigns/ are tested as files.
 target_compile_definitions(campaign_tests PRIVATE
-                           OROWAN_CAMPAIGNS_DIR="${PROJECT_SOURCE_DIR}/campaigns")
+                           OROWAN_CAMPAIGNS_DIR="${PROJECT_SOURCE_DIR}/campaigns"
+                           OROWAN_CAMPAIGNS_DOC="${PROJECT_SOURCE_DIR}/docs/campaigns.md")
 gtest_discover_tests(campaign_tests PROPERTIES LABELS campaign)
