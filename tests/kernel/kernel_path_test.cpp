@@ -65,8 +65,9 @@ TEST(KernelPath, TheBaselineRunsEverywhereByNameOrShortForm) {
   const std::string baseline = kernel_path_name(KernelPath::baseline);
   EXPECT_EQ(choose_kernel_path(baseline, with_avx512), KernelPath::baseline);
   EXPECT_EQ(choose_kernel_path(baseline, without_avx512), KernelPath::baseline);
-  if (baseline == "x86-64-v3")
+  if (baseline == "x86-64-v3") {
     EXPECT_EQ(choose_kernel_path("v3", with_avx512), KernelPath::baseline);
+  }
   EXPECT_EQ(built_kernel_path_named(baseline), KernelPath::baseline);
   EXPECT_FALSE(built_kernel_path_named("x86-64-v9").has_value());
 }
@@ -118,7 +119,7 @@ struct ShearedState {
                       scratch, nullptr);
     const PairLoopOutputs outputs{.sums = &e.sums};
     if (loops != nullptr) {
-      loops->pair_forces(constants, true, list, e.particles, e.history, true, scratch, outputs);
+      loops->pair_forces(constants, ContactLawKind::hertz_mindlin_tsuji, list, e.particles, e.history, true, scratch, outputs);
     } else {
       compute_pair_forces(HertzMindlinTsuji{constants}, list, e.particles, e.history, true, scratch,
                           outputs);
