@@ -42,6 +42,9 @@ constexpr ShippedIdentity shipped_identities[] = {
     {"spin-audit/stable.yaml", "eaba2b6eceb16177", 29, "175cc118f906e2a4"},
     {"spin-audit/study.yaml", "ee164ffea6d36007", 29, "1018c309cdc294c4"},
     {"tiny.yaml", "a8b11e81c7758d54", 10, "b2747c1aaf1c6d60"},
+    // No shipped campaign records snapshots: the engine tests' campaign that does stands in,
+    // so the identity text of protocol.snapshot_interval is held too.
+    {"../tests/engine/campaigns/engine_snapshots.yaml", "7eac5982f13e32ed", 5, "547eda732214c05d"},
 };
 
 TEST(ShippedIdentities, EveryShippedCampaignKeepsItsHashAndRunIds) {
@@ -58,7 +61,7 @@ TEST(ShippedIdentities, EveryShippedCampaignKeepsItsHashAndRunIds) {
   }
 }
 
-// The shipped campaigns between them set every optional key, so the test above holds the
+// The campaigns above between them set every optional key, so the test above holds the
 // identity text of each: adaptive stopping, snapshots and the stable time-step policy.
 TEST(ShippedIdentities, TheShippedCampaignsSetEveryOptionalKey) {
   bool adaptive = false, snapshots = false, stable = false, several_grids = false;
