@@ -116,6 +116,13 @@ claims:
     statistic: {kind: fit, model: linear, x: friction, y: mu_b, parameter: slope}
     study: {value: 2.8, tolerance: {errors: 2, relative: 0.15}}
 
+  - id: friction-slope-low-rate-small-mu
+    statement: "The same slope c = 2.8 at small mu_p (<= 1e-3) at the low rate (0.01 /s)"
+    select: {sizes: [[100, 40]], alpha: 0.05, restitution: 0.4, shear_rate: 0.01,
+             friction: {max: 1.0e-3}, window: 0.2, valid: true, regime: single}
+    statistic: {kind: fit, model: linear, x: friction, y: mu_b, parameter: slope}
+    study: {value: 2.8, tolerance: {errors: 2, relative: 0.15}}
+
   - id: friction-slope-small-mu
     statement: "The same slope c = 2.8 at small mu_p (<= 1e-3) at 0.1 /s"
     select: {sizes: [[100, 40]], alpha: 0.05, restitution: 0.4, shear_rate: 0.1,
