@@ -16,8 +16,8 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
-#include <stdexcept>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -344,8 +344,8 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
     if constexpr (Key::nested) {
       return;  // adaptive_stop: the one shear run runs to its end
     } else {
-      const std::string description = fmt::format("protocol.{}: {}{}", key.name,
-                                                  key.description, simulate_note(key.name));
+      const std::string description =
+          fmt::format("protocol.{}: {}{}", key.name, key.description, simulate_note(key.name));
       auto& value = options->protocol.*key.member;
       if constexpr (Key::optional) {
         using Count = typename Key::Value;

@@ -180,9 +180,8 @@ Grid read_grid(const YamlFields& fields, const YAML::Node& node, const std::stri
     if constexpr (std::is_same_v<std::decay_t<decltype(list)>, GridList<std::array<int, 2>>>) {
       grid.*list.member = read_sizes(fields, list_node, list_key);
     } else {
-      grid.*list.member = fields.number_list(list_node, list_key, [&](const double& value) {
-        return list.check(value, Protocol{});
-      });
+      grid.*list.member = fields.number_list(
+          list_node, list_key, [&](const double& value) { return list.check(value, Protocol{}); });
     }
   });
   return grid;
@@ -218,10 +217,9 @@ TimeStep read_time_step(const YamlFields& fields, const YAML::Node& node) {
                   });
   time_step.policy = policy == "stable" ? TimeStepPolicy::stable : TimeStepPolicy::fixed;
   if (node["safety"]) {
-    time_step.safety =
-        fields.number(node["safety"], "time_step.safety", [](const double& value) {
-          return key_check::time_step_safety(value, Protocol{});
-        });
+    time_step.safety = fields.number(node["safety"], "time_step.safety", [](const double& value) {
+      return key_check::time_step_safety(value, Protocol{});
+    });
   }
   return time_step;
 }

@@ -26,7 +26,8 @@ std::optional<std::string> kernel_expectation(const std::function<void()>& valid
   return std::nullopt;
 }
 
-std::optional<std::string> kernel_scene_expectation(const std::function<void(kernel::Scene&)>& set) {
+std::optional<std::string> kernel_scene_expectation(
+    const std::function<void(kernel::Scene&)>& set) {
   return kernel_expectation([&] {
     kernel::Scene scene;
     set(scene);

@@ -98,8 +98,8 @@ struct GridList {
 // once) without its "name = value: " prefix (a campaign error names key and value itself), or
 // nothing if the kernel accepts it.
 std::optional<std::string> kernel_expectation(const std::function<void()>& validate);
-// The same for one value, set into a default scene (time-step bound left out: campaign.cpp checks it against the whole
-// grid) or default shear settings.
+// The same for one value, set into a default scene (time-step bound left out: campaign.cpp checks
+// it against the whole grid) or default shear settings.
 std::optional<std::string> kernel_scene_expectation(const std::function<void(kernel::Scene&)>& set);
 std::optional<std::string> kernel_shear_expectation(
     const std::function<void(kernel::ShearSettings&)>& set);
@@ -120,7 +120,7 @@ std::optional<std::string> alpha(const double& value, const Protocol&);
 std::optional<std::string> restitution(const double& value, const Protocol&);
 std::optional<std::string> shear_rate(const double& value, const Protocol&);
 std::optional<std::string> friction(const double& value, const Protocol&);
-std::optional<std::string> time_step(const double& value, const Protocol&);         // time_step(.max)
+std::optional<std::string> time_step(const double& value, const Protocol&);  // time_step(.max)
 std::optional<std::string> time_step_safety(const double& value, const Protocol&);  // in (0, 1]
 }  // namespace key_check
 
@@ -216,14 +216,13 @@ inline const std::tuple protocol_keys{
         .identity_name = "record_interval",
         .attribute = store_layout::campaign_attribute::record_interval},
     // A run resumed from a checkpoint ends bit-identical to one that ran straight through.
-    Key<Protocol, long>{
-        .name = "checkpoint_interval",
-        .description = "steps between two checkpoints of a running run, >= 1",
-        .member = &Protocol::checkpoint_interval,
-        .check = key_check::positive_steps,
-        .identity = Identity::campaign_only,
-        .identity_name = "checkpoint_interval",
-        .attribute = store_layout::campaign_attribute::checkpoint_interval},
+    Key<Protocol, long>{.name = "checkpoint_interval",
+                        .description = "steps between two checkpoints of a running run, >= 1",
+                        .member = &Protocol::checkpoint_interval,
+                        .check = key_check::positive_steps,
+                        .identity = Identity::campaign_only,
+                        .identity_name = "checkpoint_interval",
+                        .attribute = store_layout::campaign_attribute::checkpoint_interval},
     Key<Protocol, std::optional<AdaptiveStop>>{
         .name = "adaptive_stop",
         .description = "optional: without it every shear run takes shear_steps",
@@ -234,9 +233,8 @@ inline const std::tuple protocol_keys{
     // by their interval when it is created.
     Key<Protocol, std::optional<long>>{
         .name = "snapshot_interval",
-        .description =
-            "steps between two stored configurations of a shear run, a multiple of "
-            "record_interval (optional: without it no snapshots are kept)",
+        .description = "steps between two stored configurations of a shear run, a multiple of "
+                       "record_interval (optional: without it no snapshots are kept)",
         .member = &Protocol::snapshot_interval,
         .check = key_check::snapshot_interval,
         .identity = Identity::campaign_only,

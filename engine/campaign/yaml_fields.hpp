@@ -26,7 +26,7 @@ using RangeCheck = std::function<std::optional<std::string>(const T&)>;
 struct ExpectedKey {
   std::string_view name;
   std::string description;  // e.g. "a number > 0 [kg/m^3]"
-  bool optional = false;         // may be left out (require_keys does not ask for it)
+  bool optional = false;    // may be left out (require_keys does not ask for it)
 };
 
 class YamlFields {

@@ -119,7 +119,8 @@ struct ShearedState {
                       scratch, nullptr);
     const PairLoopOutputs outputs{.sums = &e.sums};
     if (loops != nullptr) {
-      loops->pair_forces(constants, ContactLawKind::hertz_mindlin_tsuji, list, e.particles, e.history, true, scratch, outputs);
+      loops->pair_forces(constants, ContactLawKind::hertz_mindlin_tsuji, list, e.particles,
+                         e.history, true, scratch, outputs);
     } else {
       compute_pair_forces(HertzMindlinTsuji{constants}, list, e.particles, e.history, true, scratch,
                           outputs);
