@@ -3,6 +3,7 @@
 // restitution e, the particle friction mu_p and the time step.
 
 #include "material.hpp"
+#include "tangential_damping.hpp"
 #include "tsuji_damping.hpp"
 
 namespace orowan::kernel {
@@ -14,6 +15,11 @@ struct ContactConstants {
   double tangential_stiffness = 0.0;  // k_t [N/m^{3/2}]
   double friction = 0.0;              // mu_p, Coulomb cap |F_t| <= mu_p |F_n|
   double time_step = 0.0;             // dt [s], for the tangential displacement increment
+  // The integration of the tangential damping (tangential_damping.hpp), and for
+  // exponential_stick_mode a = lambda dt of a contact's stick spin mode per unit of its eta:
+  // 30 dt / m [s/kg] (stability.hpp, StickSpinMode).
+  TangentialDamping tangential_damping = TangentialDamping::explicit_half_step;
+  double stick_mode_step_per_damping = 0.0;
 };
 
 inline ContactConstants make_contact_constants(const Material& material, double restitution,
@@ -26,6 +32,7 @@ inline ContactConstants make_contact_constants(const Material& material, double 
   constants.tangential_stiffness = mindlin_stiffness(material);
   constants.friction = friction;
   constants.time_step = time_step;
+  constants.stick_mode_step_per_damping = stick_spin_rate_per_damping(material) * time_step;
   return constants;
 }
 

@@ -8,6 +8,7 @@
 #include "kernel_loops.hpp"
 
 #include "hertz_mindlin_tsuji.hpp"
+#include "hertz_mindlin_tsuji_exponential_damping.hpp"
 #include "hertz_tsuji.hpp"
 #include "pair_loop.hpp"
 #include "velocity_verlet.hpp"
@@ -19,7 +20,10 @@ namespace {
 void pair_forces(const ContactConstants& constants, bool frictional, const NeighborList& list,
                  Particles& particles, TangentialHistory& history, bool update_history,
                  PairScratch& scratch, const PairLoopOutputs& outputs) {
-  if (frictional) {
+  if (frictional && constants.tangential_damping == TangentialDamping::exponential_stick_mode) {
+    compute_pair_forces(HertzMindlinTsujiExponentialDamping{{constants}}, list, particles, history,
+                        update_history, scratch, outputs);
+  } else if (frictional) {
     compute_pair_forces(HertzMindlinTsuji{constants}, list, particles, history, update_history,
                         scratch, outputs);
   } else {
@@ -32,7 +36,10 @@ void contact_force_split(const ContactConstants& constants, bool frictional,
                          const NeighborList& list, const Particles& particles,
                          const TangentialHistory& history, TangentialHistory& updated,
                          PairScratch& scratch, ContactForceSplit& split) {
-  if (frictional) {
+  if (frictional && constants.tangential_damping == TangentialDamping::exponential_stick_mode) {
+    measure_contact_force_split(HertzMindlinTsujiExponentialDamping{{constants}}, list, particles,
+                                history, updated, scratch, split);
+  } else if (frictional) {
     measure_contact_force_split(HertzMindlinTsuji{constants}, list, particles, history, updated,
                                 scratch, split);
   } else {

@@ -16,7 +16,8 @@
 namespace orowan::kernel {
 
 struct KernelLoops {
-  // compute_pair_forces (pair_loop.hpp) with the frictional law (HertzMindlinTsuji) or the
+  // compute_pair_forces (pair_loop.hpp) with the frictional law (HertzMindlinTsuji, or
+  // HertzMindlinTsujiExponentialDamping if constants.tangential_damping says so) or the
   // frictionless one (HertzTsuji).
   void (*pair_forces)(const ContactConstants& constants, bool frictional, const NeighborList& list,
                       Particles& particles, TangentialHistory& history, bool update_history,

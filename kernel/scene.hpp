@@ -5,6 +5,7 @@
 
 #include "bicrystal.hpp"
 #include "material.hpp"
+#include "tangential_damping.hpp"
 
 namespace orowan::kernel {
 
@@ -18,6 +19,10 @@ struct Scene {
   // below the second neighbours of the crystal at sqrt(3)(1 - alpha) d (1.645 d at alpha 0.05,
   // 1.576 d at 0.09): 0.5 d halves the rebuilds of 0.3 d in shear (docs/performance.md).
   double skin_fraction = 0.5;
+  // How frictional contacts integrate their tangential damping (tangential_damping.hpp): the
+  // LAMMPS scheme by default; exponential_stick_mode is stable to larger steps
+  // (stability.hpp, max_stable_spin_time_step).
+  TangentialDamping tangential_damping = TangentialDamping::explicit_half_step;
 };
 
 struct ShearSettings {

@@ -236,6 +236,7 @@ ContactConstants Simulation::contact_constants() const {
   ContactConstants constants =
       make_contact_constants(scene_.material, scene_.restitution, friction_, scene_.time_step);
   if (damping_disabled_) constants.damping_prefactor = 0.0;
+  constants.tangential_damping = scene_.tangential_damping;
   return constants;
 }
 
