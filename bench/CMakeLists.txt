@@ -22,3 +22,9 @@ if(TARGET accuracy)
     OROWAN_PYTHON="${OROWAN_PYTHON}"
     OROWAN_ACCURACY_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/accuracy_plot.py")
 endif()
+
+# mu_b against the tangential damping scheme and step (docs/performance.md, "Damping beyond the
+# spin bound"): the reducer's validity measures.
+if(TARGET damping_accuracy)
+  target_link_libraries(damping_accuracy PRIVATE orowan_reduce)
+endif()
