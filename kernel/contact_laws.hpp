@@ -5,6 +5,7 @@
 #include "contact_constants.hpp"
 #include "contact_law_kind.hpp"
 #include "hertz_mindlin_tsuji.hpp"
+#include "hertz_mindlin_tsuji_exponential_damping.hpp"
 #include "hertz_tsuji.hpp"
 #include "isa_namespace.hpp"
 
@@ -15,7 +16,14 @@ OROWAN_KERNEL_ISA_BEGIN
 template <class Action>
 decltype(auto) with_contact_law(ContactLawKind kind, const ContactConstants& constants,
                                 Action&& action) {
-  if (kind == ContactLawKind::hertz_mindlin_tsuji) return action(HertzMindlinTsuji{constants});
+  if (kind == ContactLawKind::hertz_mindlin_tsuji) {
+    // The opt-in damping scheme of stick contacts (tangential_damping.hpp) is the same law with
+    // its tangential damping rescaled; the default is LAMMPS's.
+    if (constants.tangential_damping == TangentialDamping::exponential_stick_mode) {
+      return action(HertzMindlinTsujiExponentialDamping{{constants}});
+    }
+    return action(HertzMindlinTsuji{constants});
+  }
   return action(HertzTsuji{constants});
 }
 
