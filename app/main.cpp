@@ -9,12 +9,16 @@
 
 #include "app/commands.hpp"
 #include "app/logging.hpp"
-#include "kernel/kernel_path.hpp"
-#include "hdf5/error.hpp"
 #include "app/option_suggestion.hpp"
+#include "hdf5/error.hpp"
+#include "hdf5/library_exit.hpp"
+#include "kernel/kernel_path.hpp"
 #include "support/build_info.hpp"
 
 int main(int argc, char** argv) {
+  // Before any other HDF5 call: a file left half-closed by a full disk must not crash the
+  // process at exit (hdf5/library_exit.hpp).
+  orowan::hdf5::skip_library_cleanup_at_exit();
   // Every HDF5 failure becomes one line of an exception (hdf5/error.hpp), never the library's
   // own stack dump on stderr; in every process, so every MPI rank too.
   orowan::hdf5::disable_automatic_error_printing();

@@ -64,7 +64,14 @@ compare_results reference.h5 damaged.h5
 touch started.marker
 start_ranks 3 "$campaign" --store removed.h5 >removed.log 2>&1
 wait_for 120 some_done_and_checkpointed removed.h5 1 started.marker
-rm -rf removed.h5.checkpoints
+# A worker may write a checkpoint into it while rm walks it ("Directory not empty"): retry
+# until one removal went through.
+removed=no
+for _ in $(seq 50); do
+  if rm -rf removed.h5.checkpoints 2>/dev/null; then removed=yes; break; fi
+  sleep 0.05
+done
+[[ $removed == yes ]] || fail "could not remove removed.h5.checkpoints while the runs compute"
 wait_job "$JOB_PID" || { cat removed.log; fail "the campaign did not survive its checkpoint directory's removal"; }
 store_check removed.h5 counts done=3 failed=0
 compare_results reference.h5 removed.h5
