@@ -3,7 +3,9 @@
 #include <mpi.h>
 #include <spdlog/spdlog.h>
 
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 
 #include "app/commands.hpp"
 #include "app/logging.hpp"
@@ -87,7 +89,12 @@ int run_campaign_job(const engine::CampaignRunOptions& options, const JobInputNa
   // Installed for the whole command: a stop signal arriving while MPI starts or finalises, or
   // after the last run, is noted instead of killing the process.
   const engine::StopSignals stop_signals;
-  if (const int refused = check_before_mpi(options, names); refused != done) return refused;
+  if (const int refused = check_before_mpi(options, names); refused != done) {
+    // mpirun aborts the whole job at the first rank that exits non-zero, so a silent rank that
+    // exits at once can kill rank 0 before its line reaches the log: the others wait a moment.
+    if (launcher_rank() != 0) std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    return refused;
+  }
   const orowan::mpi::Environment mpi_environment;
   int rank = 0, ranks = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
