@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -262,19 +263,29 @@ std::string relaxed_state_path(const std::string& directory, const std::string& 
 void write_checkpoint_file(const std::string& path, const RunCheckpoint& checkpoint) {
   const std::filesystem::path target(path);
   const std::string temporary = temporary_path(path);
-  try {
-    std::filesystem::create_directories(target.parent_path());
-    write_contents(temporary, checkpoint);
-    seal_file(temporary);
-    sync_to_disk(temporary);
-    std::filesystem::rename(temporary, target);
-    sync_to_disk(target.parent_path().string());
-  } catch (const hdf5::Error& error) {
-    remove_checkpoint_file(temporary);  // its space is what the other runs need now
-    throw_write_failure(path, checkpoint, error.what(), error.system_errno);
-  } catch (const std::system_error& error) {  // std::filesystem::filesystem_error too
-    remove_checkpoint_file(temporary);
-    throw_write_failure(path, checkpoint, error.code().message(), error.code().value());
+  // The directory may be removed between its creation and the rename (a user cleaning up
+  // while the runs compute): ENOENT then means "create it again", not a storage fault. A
+  // few attempts, since every one re-creates the directory before it writes.
+  constexpr int attempts_when_the_directory_vanishes = 4;
+  for (int attempt = 1;; ++attempt) {
+    const bool last_attempt = attempt == attempts_when_the_directory_vanishes;
+    try {
+      std::filesystem::create_directories(target.parent_path());
+      write_contents(temporary, checkpoint);
+      seal_file(temporary);
+      sync_to_disk(temporary);
+      std::filesystem::rename(temporary, target);
+      sync_to_disk(target.parent_path().string());
+      return;
+    } catch (const hdf5::Error& error) {
+      remove_checkpoint_file(temporary);  // its space is what the other runs need now
+      if (error.system_errno == ENOENT && !last_attempt) continue;
+      throw_write_failure(path, checkpoint, error.what(), error.system_errno);
+    } catch (const std::system_error& error) {  // std::filesystem::filesystem_error too
+      remove_checkpoint_file(temporary);
+      if (error.code().value() == ENOENT && !last_attempt) continue;
+      throw_write_failure(path, checkpoint, error.code().message(), error.code().value());
+    }
   }
 }
 
