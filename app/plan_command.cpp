@@ -47,7 +47,27 @@ struct PlanOptions {
   std::optional<double> speed_frictional;
   bool calibrate = false;
   bool list_runs = false;
+  // The kernel path whose speeds the estimate uses (cost_model.hpp holds one pair per path),
+  // e.g. to plan on a login node for compute nodes of another CPU; unset: the path this
+  // process runs.
+  std::optional<std::string> kernel_path;
 };
+
+// "" if `name` names a kernel path of this build, else why not (a CLI11 check).
+std::string check_kernel_path_name(const std::string& name) {
+  if (kernel::built_kernel_path_named(name)) return "";
+  std::string built;
+  for (const kernel::KernelPath path : kernel::built_kernel_paths())
+    built += (built.empty() ? "" : ", ") + kernel::kernel_path_name(path);
+  return fmt::format("'{}' is not a kernel path of this build (built: {}; v3 and v4 name them too)",
+                     name, built);
+}
+
+// The path the estimate is for (a name checked by check_kernel_path_name).
+kernel::KernelPath planned_kernel_path(const PlanOptions& options) {
+  if (!options.kernel_path) return kernel::active_kernel_path();
+  return kernel::built_kernel_path_named(*options.kernel_path).value();
+}
 
 std::string duration(double seconds) {
   return duration_text(seconds);
@@ -199,7 +219,8 @@ void print_cluster(const PlanOptions& options, const engine::RunPlan& plan,
 
 // With the stable time-step policy: the step of each group of runs that does not take
 // time_step.max, and the cost of the policy against every run at max.
-void print_time_steps(const engine::Campaign& campaign, const engine::RunPlan& plan) {
+void print_time_steps(const engine::Campaign& campaign, const engine::RunPlan& plan,
+                      const engine::KernelSpeed& speed) {
   if (campaign.time_step.policy != engine::TimeStepPolicy::stable) return;
   std::map<std::tuple<double, double, bool, double>, std::size_t> groups;  // alpha, e, mu>0, dt
   for (const engine::PlannedRun& run : plan.runs) {
@@ -210,7 +231,10 @@ void print_time_steps(const engine::Campaign& campaign, const engine::RunPlan& p
   }
   engine::Campaign fixed = campaign;
   fixed.time_step.policy = engine::TimeStepPolicy::fixed;
-  const double fixed_cost = total_cost(engine::plan_runs(fixed));
+  engine::RunPlan fixed_plan = engine::plan_runs(fixed);
+  for (engine::PlannedRun& run : fixed_plan.runs)  // at the speeds of the estimate above
+    run.estimated_cost = engine::estimated_core_seconds(run, speed);
+  const double fixed_cost = total_cost(fixed_plan);
   fmt::print(
       "time step:       policy stable, safety {}: every run at dt <= {:.3g} s and <= {} x "
       "its stability bounds (kernel/stability.hpp)\n",
@@ -287,10 +311,10 @@ void print_plan(const PlanOptions& options, const engine::Campaign& campaign,
   fmt::print(
       "  (kernel speed per core: {:.3g} particle-steps/s frictionless, {:.3g} with "
       "friction, kernel path {}; engine/campaign/cost_model.hpp)\n",
-      speed.frictionless, speed.frictional, kernel::kernel_path_name(kernel::active_kernel_path()));
+      speed.frictionless, speed.frictional, kernel::kernel_path_name(planned_kernel_path(options)));
   if (expected) print_expected_cost(*expected);
   print_by_size(plan, expected);
-  print_time_steps(campaign, plan);
+  print_time_steps(campaign, plan, speed);
   if (const std::string spin = engine::spin_warning_block(campaign); !spin.empty())
     spdlog::warn("{}", spin);
 
@@ -331,7 +355,8 @@ void print_plan(const PlanOptions& options, const engine::Campaign& campaign,
 }
 
 engine::KernelSpeed kernel_speed(const PlanOptions& options) {
-  const engine::KernelSpeed calibrated = engine::calibrated_kernel_speed();
+  const engine::KernelSpeed calibrated =
+      engine::calibrated_kernel_speed(planned_kernel_path(options));
   engine::KernelSpeed speed = calibrated;
   if (options.calibrate) {
     const kernel::KernelPath path = kernel::active_kernel_path();
@@ -425,8 +450,16 @@ void add_plan_command(CLI::App& app, int& exit_code) {
       ->add_option("--speed_frictional,--speed-frictional", options->speed_frictional,
                    "kernel speed to assume, particle-steps/s per core at mu_p > 0")
       ->check(CLI::PositiveNumber);
-  command->add_flag("--calibrate", options->calibrate,
-                    "time the kernel on this machine first and estimate with that speed");
+  CLI::Option* calibrate =
+      command->add_flag("--calibrate", options->calibrate,
+                        "time the kernel on this machine first and estimate with that speed");
+  command
+      ->add_option("--kernel_path,--kernel-path", options->kernel_path,
+                   "estimate with the cost model's speeds of this kernel path (x86-64-v3 or "
+                   "x86-64-v4, or v3, v4), e.g. for compute nodes of another CPU; default: the "
+                   "path this machine runs")
+      ->check(check_kernel_path_name)
+      ->excludes(calibrate);
   command->add_flag("--runs", options->list_runs, "list every planned run");
   command->callback([options, &exit_code] {
     try {

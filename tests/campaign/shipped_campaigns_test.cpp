@@ -1,19 +1,26 @@
 // The shipped campaigns keep the properties required of them and their comments state:
 // paper.yaml is tested in run_plan_test.cpp; here demo.yaml (the README's main command: its
 // campaign within scripts/demo's budget on 2 cores, v_d / v_s from ~0.01 to ~1, several
-// dislocation passes per shear run, mu_p = 0 and one friction value) and tiny.yaml (the tests' campaign: under a minute on
-// 2 cores, relaxations and shear runs with and without friction, checkpoints inside runs).
-// Durations are the cost model's (engine/campaign/cost_model.hpp), not timings.
+// dislocation passes per shear run, mu_p = 0 and one friction value) and tiny.yaml (the tests'
+// campaign: under a minute on 2 cores, relaxations and shear runs with and without friction,
+// checkpoints inside runs) and paper-fast.yaml (the study's grid of paper-stable.yaml at up to
+// twice its step, over the same simulated times). Durations are the cost model's
+// (engine/campaign/cost_model.hpp), not timings.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
 
 #include "engine/campaign/campaign.hpp"
 #include "engine/campaign/dislocation_speeds.hpp"
+#include "engine/campaign/expected_cost.hpp"
 #include "engine/campaign/run_plan.hpp"
 #include "engine/campaign/schedule_estimate.hpp"
 #include "kernel/bicrystal.hpp"
+#include "kernel/stability.hpp"
 
 namespace orowan::engine {
 namespace {
@@ -90,6 +97,50 @@ TEST(ShippedCampaigns, TinyIsShortAndCoversBothLawsAndCheckpoints) {
   EXPECT_TRUE(frictionless);
   EXPECT_TRUE(frictional);
   EXPECT_LT(tiny.protocol.checkpoint_interval, tiny.protocol.shear_steps);
+}
+
+// paper-fast.yaml is paper-stable.yaml's grid with a larger cap on the step: the same shear
+// runs, each at a step at least paper-stable's, at most twice the study's 8.9e-6 s and below
+// its own bounds, covering the same simulated shear time and recording at the same simulated
+// times (to one step of the larger dt); and it costs less.
+TEST(ShippedCampaigns, PaperFastIsPaperStableAtTheSameSimulatedTimes) {
+  const RunPlan fast = plan_runs(shipped("paper-fast.yaml"));
+  const RunPlan stable = plan_runs(shipped("paper-stable.yaml"));
+  using Point = std::tuple<int, int, double, double, double, double>;
+  const auto point = [](const PlannedRun& run) {
+    return Point{run.scene.shape.cells_x, run.scene.shape.rows, run.scene.shape.alpha,
+                 run.scene.restitution,   run.shear.shear_rate, run.shear.friction};
+  };
+  std::map<Point, const PlannedRun*> stable_runs;
+  for (std::size_t i = stable.relaxation_count; i < stable.runs.size(); ++i)
+    stable_runs[point(stable.runs[i])] = &stable.runs[i];
+  ASSERT_EQ(fast.shear_count(), stable.shear_count());
+  constexpr double study_time_step = 8.9e-6;
+  double fast_cost = 0.0, stable_cost = 0.0;
+  for (std::size_t i = fast.relaxation_count; i < fast.runs.size(); ++i) {
+    const PlannedRun& run = fast.runs[i];
+    SCOPED_TRACE(run.id);
+    const auto match = stable_runs.find(point(run));
+    ASSERT_NE(match, stable_runs.end());
+    const PlannedRun& reference = *match->second;
+    const double dt = run.scene.time_step, reference_dt = reference.scene.time_step;
+    EXPECT_GE(dt, reference_dt);
+    EXPECT_LE(dt, 2.0 * study_time_step * (1.0 + 1e-12));
+    const kernel::Scene& scene = run.scene;
+    EXPECT_LE(dt, kernel::max_stable_time_step(scene.material, scene.shape.alpha));
+    if (run.shear.friction > 0.0) {
+      EXPECT_LE(dt, kernel::max_stable_spin_time_step(scene.material, scene.shape.alpha,
+                                                      scene.restitution));
+    }
+    const double one_step = std::max(dt, reference_dt);
+    EXPECT_NEAR(run.steps * dt, reference.steps * reference_dt, one_step);
+    EXPECT_NEAR(run.record_interval * dt, reference.record_interval * reference_dt, one_step);
+    EXPECT_TRUE(run.adaptive_stop.has_value());
+    fast_cost += estimated_core_seconds(run);
+    stable_cost += estimated_core_seconds(reference);
+  }
+  // Even at full length (no adaptive stopping) the larger step saves a third of the cost.
+  EXPECT_LT(fast_cost, 0.75 * stable_cost);
 }
 
 }  // namespace

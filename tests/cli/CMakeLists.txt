@@ -4,7 +4,7 @@
 # own temporary directory (tests/engine/campaign_test_lib.sh).
 string(REPLACE ";" " " OROWAN_CLI_MPIEXEC_FLAG_TEXT "${OROWAN_MPIEXEC_FLAGS}")
 foreach(test not_a_store log_color diagnostics output_paths status_json status_groups plan_warning
-             plan_memory simulate_store status_eta)
+             plan_kernel_path plan_memory simulate_store status_eta)
   add_test(NAME cli_${test}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${test}_test.sh $<TARGET_FILE:orowan>
                    ${MPIEXEC_EXECUTABLE} "${OROWAN_CLI_MPIEXEC_FLAG_TEXT}")
