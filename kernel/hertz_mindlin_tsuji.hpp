@@ -191,18 +191,27 @@ struct HertzMindlinTsuji {
   }
 
   // The whole law for one pair: both stages in a row.
-  PairOutput evaluate(const PairInput& k, bool update_history) const {
-    double values[column_count];
-    const StageColumns<1> column{values};
-    contact<true>(k, column, 0);
-    double hx = k.history_x, hy = k.history_y;
-    PairOutput out = update_history ? tangential<true, true>(column, 0, hx, hy)
-                                    : tangential<false, true>(column, 0, hx, hy);
-    out.history_x = hx;
-    out.history_y = hy;
-    return out;
-  }
+  PairOutput evaluate(const PairInput& k, bool update_history) const;
 };
+
+// Both stages of a staged law (this one or one derived from it) on one pair, through one row of
+// columns: the same code and the same rounding as the pair loop's two passes.
+template <class StagedLaw>
+PairOutput evaluate_both_stages(const StagedLaw& law, const PairInput& k, bool update_history) {
+  double values[StagedLaw::column_count];
+  const StageColumns<1> column{values};
+  law.template contact<true>(k, column, 0);
+  double hx = k.history_x, hy = k.history_y;
+  PairOutput out = update_history ? law.template tangential<true, true>(column, 0, hx, hy)
+                                  : law.template tangential<false, true>(column, 0, hx, hy);
+  out.history_x = hx;
+  out.history_y = hy;
+  return out;
+}
+
+inline PairOutput HertzMindlinTsuji::evaluate(const PairInput& k, bool update_history) const {
+  return evaluate_both_stages(*this, k, update_history);
+}
 
 static_assert(ContactLaw<HertzMindlinTsuji>);
 

@@ -26,17 +26,9 @@ struct HertzMindlinTsujiExponentialDamping : HertzMindlinTsuji {
         eta * exponential_damping_factor(constants.stick_mode_step_per_damping * eta);
   }
 
-  // The whole law for one pair: both stages in a row (as HertzMindlinTsuji::evaluate).
+  // The whole law for one pair: both stages in a row, with this law's stage 1.
   PairOutput evaluate(const PairInput& k, bool update_history) const {
-    double values[column_count];
-    const StageColumns<1> column{values};
-    contact<true>(k, column, 0);
-    double hx = k.history_x, hy = k.history_y;
-    PairOutput out = update_history ? tangential<true, true>(column, 0, hx, hy)
-                                    : tangential<false, true>(column, 0, hx, hy);
-    out.history_x = hx;
-    out.history_y = hy;
-    return out;
+    return evaluate_both_stages(*this, k, update_history);
   }
 };
 static_assert(ContactLaw<HertzMindlinTsujiExponentialDamping>);
