@@ -1,4 +1,5 @@
-"""The table of docs/performance.md, "Damping beyond the spin bound", from the CSV rows of
+"""The tables of docs/performance.md, "Damping beyond the spin bound" and "A larger step where
+the bounds allow it", from the CSV rows of
 bench/damping_accuracy.cpp: every run of a cell against the cell's reference variant (today's
 scheme at 0.25 dt_0), whatever order the runs were made in, with the acceptance rule
 |bias| <= max(2 combined errors, 0.3% of the reference) and valid measures.

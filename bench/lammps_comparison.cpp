@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,6 +30,18 @@
 #include "stats/bulk_friction.hpp"
 
 namespace {
+
+// The CPU's name (Linux /proc/cpuinfo "model name"), so that a printed ratio says where it was
+// measured: the same build runs at different speeds on different hosts.
+std::string cpu_model() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  for (std::string line; std::getline(cpuinfo, line);) {
+    if (line.rfind("model name", 0) != 0) continue;
+    const std::size_t colon = line.find(':');
+    if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
+  }
+  return "unknown";
+}
 
 using orowan::kernel::Observables;
 using orowan::kernel::Simulation;
@@ -183,7 +196,7 @@ int main(int argc, char** argv) {
     spdlog::info("relaxed in {:.1f} s", seconds_since(start));
 
     // The orowan speeds are those of the path that runs (OROWAN_KERNEL_PATH chooses another).
-    fmt::print("orowan {}\n", orowan::kernel::kernel_path_summary());
+    fmt::print("cpu {}\norowan {}\n", cpu_model(), orowan::kernel::kernel_path_summary());
     std::vector<CaseResult> results;
     for (const double friction : {0.0, 0.1})
       results.push_back(run_case(relaxed, friction, options));

@@ -335,7 +335,7 @@ class Generators:
             costs[path] = [re.search(rf"^{kind} cost:\s+([\d.]+) core-hours", out, re.M).group(1)
                            for kind in ("estimated", "expected")]
         lines.append(f"- `orowan plan campaigns/paper-fast.yaml` (the same grid and simulated times at "
-                     f"up to 2 dt_0, adaptive stopping at 5%): {costs['v3'][0]} core-hours at full "
+                     f"up to 1.25 dt_0, adaptive stopping at 5%): {costs['v3'][0]} core-hours at full "
                      f"length, {costs['v3'][1]} expected; on the AVX-512 path (`--kernel-path v4`) "
                      f"{costs['v4'][0]} and {costs['v4'][1]}.")
         for campaign in ("campaigns/spin-audit/study.yaml", "campaigns/spin-audit/stable.yaml",

@@ -4,7 +4,7 @@
 // dislocation passes per shear run, mu_p = 0 and one friction value) and tiny.yaml (the tests'
 // campaign: under a minute on 2 cores, relaxations and shear runs with and without friction,
 // checkpoints inside runs) and paper-fast.yaml (the study's grid of paper-stable.yaml at up to
-// twice its step, over the same simulated times). Durations are the cost model's
+// 1.25 times its step, over the same simulated times). Durations are the cost model's
 // (engine/campaign/cost_model.hpp), not timings.
 
 #include <gtest/gtest.h>
@@ -100,11 +100,12 @@ TEST(ShippedCampaigns, TinyIsShortAndCoversBothLawsAndCheckpoints) {
 }
 
 // paper-fast.yaml is paper-stable.yaml's grid with a larger cap on the step: the same shear
-// runs, each at a step at least paper-stable's, at most twice the study's 8.9e-6 s and below
-// its own bounds, covering the same simulated shear time and recording at the same simulated
-// times (to one step of the larger dt); and it costs less.
+// runs, each at a step at least paper-stable's, at most its own max and below its bounds, covering
+// the same simulated shear time and recording at the same simulated times (each to within one of
+// its steps); and it costs less.
 TEST(ShippedCampaigns, PaperFastIsPaperStableAtTheSameSimulatedTimes) {
-  const RunPlan fast = plan_runs(shipped("paper-fast.yaml"));
+  const Campaign fast_campaign = shipped("paper-fast.yaml");
+  const RunPlan fast = plan_runs(fast_campaign);
   const RunPlan stable = plan_runs(shipped("paper-stable.yaml"));
   using Point = std::tuple<int, int, double, double, double, double>;
   const auto point = [](const PlannedRun& run) {
@@ -115,7 +116,6 @@ TEST(ShippedCampaigns, PaperFastIsPaperStableAtTheSameSimulatedTimes) {
   for (std::size_t i = stable.relaxation_count; i < stable.runs.size(); ++i)
     stable_runs[point(stable.runs[i])] = &stable.runs[i];
   ASSERT_EQ(fast.shear_count(), stable.shear_count());
-  constexpr double study_time_step = 8.9e-6;
   double fast_cost = 0.0, stable_cost = 0.0;
   for (std::size_t i = fast.relaxation_count; i < fast.runs.size(); ++i) {
     const PlannedRun& run = fast.runs[i];
@@ -125,22 +125,23 @@ TEST(ShippedCampaigns, PaperFastIsPaperStableAtTheSameSimulatedTimes) {
     const PlannedRun& reference = *match->second;
     const double dt = run.scene.time_step, reference_dt = reference.scene.time_step;
     EXPECT_GE(dt, reference_dt);
-    EXPECT_LE(dt, 2.0 * study_time_step * (1.0 + 1e-12));
+    EXPECT_LE(dt, fast_campaign.time_step.max);
     const kernel::Scene& scene = run.scene;
     EXPECT_LE(dt, kernel::max_stable_time_step(scene.material, scene.shape.alpha));
     if (run.shear.friction > 0.0) {
       EXPECT_LE(dt, kernel::max_stable_spin_time_step(scene.material, scene.shape.alpha,
                                                       scene.restitution));
     }
-    const double one_step = std::max(dt, reference_dt);
-    EXPECT_NEAR(run.steps * dt, reference.steps * reference_dt, one_step);
-    EXPECT_NEAR(run.record_interval * dt, reference.record_interval * reference_dt, one_step);
+    // Each run covers its simulated time to within one of its own steps.
+    const double one_step_each = dt + reference_dt;
+    EXPECT_NEAR(run.steps * dt, reference.steps * reference_dt, one_step_each);
+    EXPECT_NEAR(run.record_interval * dt, reference.record_interval * reference_dt, one_step_each);
     EXPECT_TRUE(run.adaptive_stop.has_value());
     fast_cost += estimated_core_seconds(run);
     stable_cost += estimated_core_seconds(reference);
   }
-  // Even at full length (no adaptive stopping) the larger step saves a third of the cost.
-  EXPECT_LT(fast_cost, 0.75 * stable_cost);
+  // Even at full length (no adaptive stopping) the larger step saves a tenth of the cost.
+  EXPECT_LT(fast_cost, 0.9 * stable_cost);
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ constexpr ShippedIdentity shipped_identities[] = {
     {"paper-low-rate.yaml", "66a93fc3d5d88207", 8, "28a136cd9ec3771c"},
     {"paper-sizes.yaml", "613ba2124ab77fa5", 16, "b85bf9fd1487d0f4"},
     {"paper-slice-full.yaml", "c6a1cd5b46242f39", 4, "dc785157e46f42da"},
-    {"paper-fast.yaml", "7f2c2e5fc20267dc", 5112, "56085c5f08acfc8c"},
+    {"paper-fast.yaml", "057b3b40a4692be8", 5080, "0ee2996e6799b4ed"},
     {"paper-slice.yaml", "ef967de4df3ecec6", 39, "26a1950ab710f7a7"},
     {"paper-stable.yaml", "097eea7637668d20", 5068, "8e1b2db711cd9652"},
     {"paper.yaml", "a75ae1414324bb28", 5056, "136363ce01edd798"},
