@@ -68,7 +68,6 @@ struct HertzMindlinTsuji {
     damping,           // eta [kg/s]
     normal_force,      // F_n [N]
     tangential_speed,  // w = v_t.t [m/s]
-    inverse_spring,    // 1 / (k_t sqrt(xi)) [m/N], inf off contact
     elastic_force,     // k_n xi^{3/2} [N] (Energy only)
     damping_force,     // -eta (v_i - v_j).n [N] (Energy only)
     column_count
@@ -97,8 +96,6 @@ struct HertzMindlinTsuji {
     column(damping, p) = n.damping;
     column(normal_force, p) = n.force;
     column(tangential_speed, p) = n.nx * k.dvy - n.ny * k.dvx - spin;
-    // For the history reset of stage 2; computed here, off the critical path of both stages.
-    column(inverse_spring, p) = 1.0 / (c.tangential_stiffness * n.sqrt_overlap);
     if constexpr (Energy) {
       column(elastic_force, p) = n.elastic_force;
       column(damping_force, p) = -n.damping * n.normal_velocity;
@@ -140,8 +137,14 @@ struct HertzMindlinTsuji {
     // 4. Coulomb cap with history reset (F_t = 0 if there is no history).
     const bool sliding = trial_magnitude > critical_force;
     const bool has_history = std::fabs(along_t) + std::fabs(along_n) != 0.0;  // h != 0
-    const double scale = critical_force / trial_magnitude;
-    const double slip_t = -(scale * force_t + eta * w) * column(inverse_spring, p);
+    // The cap's scale mu_p |F_n| / |F*_t| and the history reset's 1 / (k_t sqrt(xi)) from one
+    // division: the pair loop is bound by its divisions and square roots. Off contact and
+    // without a trial force the product is 0 and both are inf or NaN, and neither is used: such
+    // a contact does not slide.
+    const double inverse_product = 1.0 / (trial_magnitude * spring);
+    const double scale = critical_force * (spring * inverse_product);
+    const double inverse_spring = trial_magnitude * inverse_product;
+    const double slip_t = -(scale * force_t + eta * w) * inverse_spring;
     const double slip_n = scale * along_n;
     along_t = sliding & has_history ? slip_t : along_t;
     along_n = sliding & has_history ? slip_n : along_n;
