@@ -10,8 +10,9 @@
 # max(2 errors, 0.3%) with every validity measure passing (docs/performance.md, "A larger step
 # where the bounds allow it"; bench/results/step-accuracy/). Frictionless runs pass at 2 dt_0
 # and frictional (50,20) runs at 0.9 of their spin bound (up to 2.2 dt_0), but the (100,40)
-# cell alpha 0.05, e 0.6, mu_p 0.1 at 3 /s is biased -0.20% at dt_0, -0.30% at 1.32 dt_0 and
-# -0.48% at 1.69 dt_0: 1.25 dt_0 is the largest step that passes there. `orowan plan
+# cell alpha 0.05, e 0.6, mu_p 0.1 at 3 /s is biased -0.20% at dt_0, -0.25% at 1.25 dt_0,
+# -0.30% at 1.32 dt_0 and -0.48% at 1.69 dt_0: 1.25 dt_0 is the largest step measured that
+# passes there. `orowan plan
 # campaigns/paper-fast.yaml` prints the dt of each group and the expected cost.
 
 name: paper-fast
@@ -24,7 +25,7 @@ material:                      # the spheres of the LAMMPS reference (reference/
   poisson_ratio: 0.45          # nu
 
 time_step:
-  max: 1.1125e-5              # [s], 1.25 x the study's 8.9e-6 s; frictional runs at e 0.2, and
+  max: 1.1125e-5               # [s], 1.25 x the study's 8.9e-6 s; frictional runs at e 0.2, and
   policy: stable               #   at e 0.4 for alpha >= 0.07, take 0.9 x their spin bound
   safety: 0.9
 
