@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""Regenerates every number of docs/reproduction.md and docs/time-step-audit.md from committed
-data: the reduced tables under bench/results/, the campaign files, `orowan claims` and
-`orowan plan`.
+"""Regenerates every number of docs/reproduction.md, docs/time-step-audit.md and the step-accuracy
+part of docs/performance.md from committed data: the reduced tables under bench/results/, the
+step-accuracy runs, the campaign files, `orowan claims` and `orowan plan`.
 
 A page holds prose and generated blocks,
     <!-- generated: NAME -->
@@ -15,6 +15,7 @@ Usage: generate_reports.py [--check] [--orowan BUILD/orowan] [--figures]
 """
 import argparse
 import csv
+import importlib.util
 import itertools
 import os
 import re
@@ -345,8 +346,71 @@ class Generators:
             lines.append(f"- `orowan plan {campaign}`: {runs}, {cost}.")
         return "\n".join(lines) + "\n"
 
+    # The step-accuracy runs of docs/performance.md ("A larger step where the bounds allow it"),
+    # bench/results/step-accuracy/: the table as bench/damping_accuracy_table.py prints it.
+    @staticmethod
+    def accuracy_table_module():
+        path = os.path.join(ROOT, "bench", "damping_accuracy_table.py")
+        spec = importlib.util.spec_from_file_location("damping_accuracy_table", path)
+        module = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(module)
+        return module
+
+    def step_accuracy_rows(self, name):
+        import pandas  # python3-pandas, as the table script
+        return pandas.read_csv(os.path.join(RESULTS, "step-accuracy", name))
+
+    def step_accuracy_table(self):
+        rows = self.step_accuracy_rows("step_accuracy.csv")
+        return "\n".join(self.accuracy_table_module().markdown_table(rows)) + "\n"
+
+    def step_accuracy_long_table(self):
+        rows = self.step_accuracy_rows("step_accuracy_long.csv")
+        return "\n".join(self.accuracy_table_module().markdown_table(rows)) + "\n"
+
+    def step_accuracy_verdict(self):
+        """The cap the runs allow, by the rule stated on the page, against paper-fast's."""
+        import yaml
+        rows = self.step_accuracy_rows("step_accuracy.csv")
+        tested = rows[rows.variant != self.accuracy_table_module().REFERENCE]
+        cell = ["cells_x", "rows", "alpha", "restitution", "friction", "shear_rate"]
+        judged, stick_slip = tested[tested.friction <= 0.1], tested[tested.friction > 0.1]
+        lines = [f"- Rule: in every cell with mu_p <= 0.1 ({len(judged.groupby(cell))} cells, "
+                 f"{len(judged)} runs besides their references) that rejects a step, the cap is at "
+                 f"most the largest step accepted below the cell's smallest rejected one."]
+        limits = []
+        for key, runs in judged.groupby(cell):
+            rejected = runs[runs.accepted == 0]
+            if rejected.empty:
+                continue
+            first = rejected.dt_over_dt0.min()
+            below = runs[(runs.accepted == 1) & (runs.dt_over_dt0 < first)].dt_over_dt0
+            limit = below.max() if not below.empty else 0.0
+            limits.append(limit)
+            size, alpha, e, mu, rate = f"({key[0]},{key[1]})", key[2], key[3], key[4], key[5]
+            lines.append(f"- {size}, alpha {alpha:g}, e {e:g}, mu_p {mu:g}, {rate:g} /s: rejected "
+                         f"from {first:.2f} dt_0, accepted up to {limit:.2f} dt_0.")
+        cap = min(limits) if limits else judged.dt_over_dt0.max()
+        def campaign(name):
+            with open(os.path.join(ROOT, "campaigns", name)) as handle:
+                return yaml.safe_load(handle)
+        study_time_step = float(campaign("paper.yaml")["time_step"])  # dt_0 of the CSV's columns
+        fast_max = float(campaign("paper-fast.yaml")["time_step"]["max"]) / study_time_step
+        lines.append(f"- The runs allow a cap of {cap:.2f} dt_0; `campaigns/paper-fast.yaml` caps "
+                     f"at {fast_max:.2f} dt_0: "
+                     + ("within it." if fast_max <= cap + 1e-9 else "**beyond it**."))
+        rejected_stick_slip = stick_slip[stick_slip.accepted == 0]
+        lines.append(f"- mu_p > 0.1 (not judged by the rule): {len(rejected_stick_slip)} of "
+                     f"{len(stick_slip)} runs rejected, from "
+                     f"{rejected_stick_slip.dt_over_dt0.min():.2f} dt_0 on (the study's step is "
+                     f"1.00 dt_0).")
+        return "\n".join(lines) + "\n"
+
 
 PAGES = {
+    "docs/performance.md": {"step-accuracy-table": "step_accuracy_table",
+                            "step-accuracy-long-table": "step_accuracy_long_table",
+                            "step-accuracy-verdict": "step_accuracy_verdict"},
     "docs/reproduction.md": {"tables": "claim_tables", "campaigns": "campaigns",
                              "claims": "claims", "adaptive": "adaptive",
                              "sizes-figure": "sizes_figure"},

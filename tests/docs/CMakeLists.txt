@@ -1,7 +1,8 @@
 # The generated pages and the committed tables (label `docs`):
-#  docs_generated_current     every generated block of docs/reproduction.md and
-#                             docs/time-step-audit.md equals what scripts/generate_reports.py
-#                             prints from the committed tables, campaigns and `orowan claims`
+#  docs_generated_current     every generated block of docs/reproduction.md,
+#                             docs/time-step-audit.md and docs/performance.md equals what
+#                             scripts/generate_reports.py prints from the committed tables,
+#                             campaigns, `orowan claims` and `orowan plan`
 #  docs_committed_tables_parse  every CSV under bench/results/ reads with Python's csv module and
 #                             pandas with the header's field count on every row
 add_test(NAME docs_generated_current
