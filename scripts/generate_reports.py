@@ -15,6 +15,7 @@ Usage: generate_reports.py [--check] [--orowan BUILD/orowan] [--figures]
 """
 import argparse
 import csv
+import functools
 import importlib.util
 import itertools
 import os
@@ -348,8 +349,9 @@ class Generators:
 
     # The step-accuracy runs of docs/performance.md ("A larger step where the bounds allow it"),
     # bench/results/step-accuracy/: the table as bench/damping_accuracy_table.py prints it.
-    @staticmethod
-    def accuracy_table_module():
+    @functools.cached_property
+    def accuracy_table(self):
+        """bench/damping_accuracy_table.py as a module (its table format and cell columns)."""
         path = os.path.join(ROOT, "bench", "damping_accuracy_table.py")
         spec = importlib.util.spec_from_file_location("damping_accuracy_table", path)
         module = importlib.util.module_from_spec(spec)
@@ -360,20 +362,22 @@ class Generators:
         import pandas  # python3-pandas, as the table script
         return pandas.read_csv(os.path.join(RESULTS, "step-accuracy", name))
 
+    def step_accuracy_markdown(self, name):
+        rows = self.step_accuracy_rows(name)
+        return "\n".join(self.accuracy_table.markdown_table(rows)) + "\n"
+
     def step_accuracy_table(self):
-        rows = self.step_accuracy_rows("step_accuracy.csv")
-        return "\n".join(self.accuracy_table_module().markdown_table(rows)) + "\n"
+        return self.step_accuracy_markdown("step_accuracy.csv")
 
     def step_accuracy_long_table(self):
-        rows = self.step_accuracy_rows("step_accuracy_long.csv")
-        return "\n".join(self.accuracy_table_module().markdown_table(rows)) + "\n"
+        return self.step_accuracy_markdown("step_accuracy_long.csv")
 
     def step_accuracy_verdict(self):
         """The cap the runs allow, by the rule stated on the page, against paper-fast's."""
         import yaml
         rows = self.step_accuracy_rows("step_accuracy.csv")
-        tested = rows[rows.variant != self.accuracy_table_module().REFERENCE]
-        cell = ["cells_x", "rows", "alpha", "restitution", "friction", "shear_rate"]
+        tested = rows[rows.variant != self.accuracy_table.REFERENCE]
+        cell = self.accuracy_table.CELL
         judged, stick_slip = tested[tested.friction <= 0.1], tested[tested.friction > 0.1]
         lines = [f"- Rule: in every cell with mu_p <= 0.1 ({len(judged.groupby(cell))} cells, "
                  f"{len(judged)} runs besides their references) that rejects a step, the cap is at "
