@@ -10,6 +10,11 @@
 //      same state (sigma_yy and mu_b = -sigma_xy / sigma_yy at the last step), and end with one
 //      line per case:
 //        bench mu_p=0: orowan 5.1e7 lammps 6.0e6 particle-steps/s ratio 8.5
+//   4. print each law's divider floor (divider_floor.hpp): the fastest any kernel keeping the
+//      law's correctly rounded square roots and divisions can be on this processor, as
+//      particle-steps/s and as a ratio to the LAMMPS speed just measured:
+//        floor mu_p=0: 12260 pairs x (3 sqrt + 1 div) = 43.2 us a step: at most 9.8e7
+//        particle-steps/s, ratio 17.8; orowan reaches 69% of it
 //
 // Speeds are those of a shared machine: run it on an idle one to quote them.
 
@@ -25,6 +30,9 @@
 #include <string>
 #include <vector>
 
+#include "divider_floor.hpp"
+#include "kernel/hertz_mindlin_tsuji.hpp"
+#include "kernel/hertz_tsuji.hpp"
 #include "kernel/simulation.hpp"
 #include "reference/lammps_run.hpp"
 #include "stats/bulk_friction.hpp"
@@ -56,7 +64,8 @@ struct Options {
 
 struct CaseResult {
   double friction = 0.0;
-  double orowan_speed = 0.0;  // particle-steps/s
+  orowan::bench::DividerMix divider_mix;  // of the case's contact law
+  double orowan_speed = 0.0;              // particle-steps/s
   double lammps_speed = 0.0;
 };
 
@@ -85,6 +94,12 @@ CaseResult run_case(const Simulation& relaxed, double friction, const Options& o
   const double steps = static_cast<double>(options.shear_steps);
   CaseResult result;
   result.friction = friction;
+  result.divider_mix =
+      friction > 0.0
+          ? orowan::bench::DividerMix{orowan::kernel::HertzMindlinTsuji::square_roots_per_pair,
+                                      orowan::kernel::HertzMindlinTsuji::divisions_per_pair}
+          : orowan::bench::DividerMix{orowan::kernel::HertzTsuji::square_roots_per_pair,
+                                      orowan::kernel::HertzTsuji::divisions_per_pair};
 
   // orowan: record only the last step (the virial is computed on recording steps only).
   // Each repeat starts from the same relaxed state; the fastest counts.
@@ -204,6 +219,21 @@ int main(int argc, char** argv) {
       fmt::print("bench mu_p={}: orowan {} lammps {} particle-steps/s ratio {:.1f}\n", r.friction,
                  short_scientific(r.orowan_speed), short_scientific(r.lammps_speed),
                  r.orowan_speed / r.lammps_speed);
+    }
+    // The divider floor of each law on the relaxed crystal's pairs (the shear changes their
+    // number by well under 1%).
+    const double pairs = static_cast<double>(relaxed.neighbor_list().size());
+    const double particles = static_cast<double>(relaxed.particles().size());
+    for (const CaseResult& r : results) {
+      const double seconds_per_step =
+          pairs * orowan::bench::divider_seconds_per_pair(r.divider_mix, scene.material.diameter);
+      const double ceiling = particles / seconds_per_step;
+      fmt::print(
+          "floor mu_p={}: {} pairs x ({} sqrt + {} div) = {:.1f} us a step: at most {} "
+          "particle-steps/s, ratio {:.1f}; orowan reaches {:.0f}% of it\n",
+          r.friction, relaxed.neighbor_list().size(), r.divider_mix.square_roots,
+          r.divider_mix.divisions, seconds_per_step * 1e6, short_scientific(ceiling),
+          ceiling / r.lammps_speed, 100.0 * r.orowan_speed / ceiling);
     }
   } catch (const std::exception& error) {
     spdlog::error("{}", error.what());

@@ -56,6 +56,11 @@ OROWAN_KERNEL_ISA_BEGIN
 struct HertzMindlinTsuji {
   static constexpr bool needs_history = true;
   static constexpr bool needs_rotation = true;
+  // Correctly rounded square roots and divisions per pair (bench/divider_floor.hpp): those of
+  // the normal contact (hertz_tsuji.hpp, 3 and 1), |h| of the frame update and the one
+  // division of the Coulomb cap.
+  static constexpr int square_roots_per_pair = 4;
+  static constexpr int divisions_per_pair = 2;
   ContactConstants constants;
 
   // Columns passed from stage 1 to stage 2.

@@ -76,6 +76,10 @@ inline PairOutput normal_contact_output(const ContactConstants& c, const NormalC
 struct HertzTsuji {
   static constexpr bool needs_history = false;
   static constexpr bool needs_rotation = false;
+  // Correctly rounded square roots and divisions per pair, the processor's slowest operations
+  // (bench/divider_floor.hpp): r = sqrt(r^2), 1/r, sqrt(xi) and xi^{1/4} = sqrt(sqrt(xi)).
+  static constexpr int square_roots_per_pair = 3;
+  static constexpr int divisions_per_pair = 1;
   ContactConstants constants;
 
   // The frictionless law has no history: `update_history` is ignored, h stays 0.
