@@ -17,7 +17,9 @@ import argparse
 import csv
 import functools
 import importlib.util
+import io
 import itertools
+import math
 import os
 import re
 import subprocess
@@ -410,11 +412,87 @@ class Generators:
                      f"1.00 dt_0).")
         return "\n".join(lines) + "\n"
 
+    # paper-fast on the study's cells (docs/performance.md, "paper-fast on the study's cells"):
+    # campaigns/paper-slice.yaml's 32 runs with paper-fast's step and protocol, against the
+    # committed slice at the study's step, run by run and claim by claim.
+    FAST_SLICE = "paper-fast-slice/paper-fast-slice.reduced.csv"
+    SLICE = "paper-slice/paper-slice.reduced.csv"
+    CELL = ("N_x", "N_y", "alpha", "shear_rate", "friction", "restitution")
+
+    def fast_slice_pairs(self):
+        study = {tuple(r[k] for k in self.CELL): r for r in read_table(self.SLICE)}
+        fast = read_table(self.FAST_SLICE)
+        return [(study[tuple(r[k] for k in self.CELL)], r) for r in fast
+                if tuple(r[k] for k in self.CELL) in study]
+
+    @staticmethod
+    def within_rule(study, fast):
+        """|mu_b(fast) - mu_b(study)| <= max(2 combined errors, 0.3% of the study's), the rule of
+        the step-accuracy runs, and both runs valid with one measured dislocation."""
+        difference = number(fast, "mu_b") - number(study, "mu_b")
+        error = math.hypot(number(fast, "mu_b_error"), number(study, "mu_b_error"))
+        tolerance = max(2.0 * error, 0.003 * abs(number(study, "mu_b")))
+        valid = all(r["numerically_valid"] == "1" and r["measured_single_dislocation"] == "1"
+                    for r in (study, fast))
+        return difference, error, abs(difference) <= tolerance, valid
+
+    def fast_slice_table(self):
+        if not os.path.exists(os.path.join(RESULTS, self.FAST_SLICE)):
+            return f"`bench/results/{self.FAST_SLICE}` is not committed yet.\n"
+        dt0 = 8.9e-6  # the study's step, campaigns/paper.yaml
+        lines = ["| alpha | rate [1/s] | mu_p | e | dt / dt_0 | mu_b at dt_0 | mu_b paper-fast "
+                 "| difference | in errors | valid, one dislocation (both) | within the rule |",
+                 "|---|---|---|---|---|---|---|---|---|---|---|"]
+        pairs = sorted(self.fast_slice_pairs(),
+                       key=lambda p: tuple(float(p[1][k]) for k in self.CELL))
+        within = agreed = 0
+        for study, fast in pairs:
+            difference, error, inside, valid = self.within_rule(study, fast)
+            within += inside and valid
+            agreed += valid
+            mu = lambda r: f"{number(r, 'mu_b'):.4g} ± {number(r, 'mu_b_error'):.2g}"
+            lines.append(
+                f"| {fast['alpha']} | {fast['shear_rate']} | {float(fast['friction']):g} "
+                f"| {fast['restitution']} | {number(fast, 'time_step') / dt0:.3f} | {mu(study)} "
+                f"| {mu(fast)} | {100 * difference / number(study, 'mu_b'):+.2f}% "
+                f"| {difference / error:+.1f} | {'yes' if valid else '**no**'} "
+                f"| {'yes' if inside and valid else '**no**'} |")
+        lines.append("")
+        lines.append(f"{within} of {len(pairs)} runs within the rule; {agreed} of {len(pairs)} "
+                     f"pairs valid with one measured dislocation at both steps.")
+        return "\n".join(lines) + "\n"
+
+    def fast_slice_claims(self):
+        """The study's claims on the slice at dt_0 and on paper-fast's slice: the same verdicts?"""
+        if not os.path.exists(os.path.join(RESULTS, self.FAST_SLICE)):
+            return f"`bench/results/{self.FAST_SLICE}` is not committed yet.\n"
+        verdicts = {}
+        for label, rel in (("dt_0", self.SLICE), ("paper-fast", self.FAST_SLICE)):
+            out = run([self.orowan, "claims", "campaigns/paper.claims.yaml",
+                       f"slice={os.path.join('bench/results', rel)}", "--format", "csv"]).stdout
+            for row in csv.DictReader(io.StringIO(out)):
+                if row["verdict"] != "untested":
+                    verdicts.setdefault(row["id"], {})[label] = row
+        lines = ["| claim | at dt_0 | paper-fast |", "|---|---|---|"]
+        same = 0
+        for claim, by in verdicts.items():
+            cells = [f"{by[k]['verdict']} ({by[k]['measured']})" if k in by else "untested"
+                     for k in ("dt_0", "paper-fast")]
+            same += len(by) == 2 and by["dt_0"]["verdict"] == by["paper-fast"]["verdict"]
+            lines.append(f"| {claim} | {cells[0]} | {cells[1]} |")
+        lines.append("")
+        lines.append(f"`orowan claims campaigns/paper.claims.yaml slice=TABLE --format csv` on "
+                     f"each table: {same} of {len(verdicts)} claims that the slice tests get the "
+                     f"same verdict at both steps.")
+        return "\n".join(lines) + "\n"
+
 
 PAGES = {
     "docs/performance.md": {"step-accuracy-table": "step_accuracy_table",
                             "step-accuracy-long-table": "step_accuracy_long_table",
-                            "step-accuracy-verdict": "step_accuracy_verdict"},
+                            "step-accuracy-verdict": "step_accuracy_verdict",
+                            "fast-slice-table": "fast_slice_table",
+                            "fast-slice-claims": "fast_slice_claims"},
     "docs/reproduction.md": {"tables": "claim_tables", "campaigns": "campaigns",
                              "claims": "claims", "adaptive": "adaptive",
                              "sizes-figure": "sizes_figure"},
