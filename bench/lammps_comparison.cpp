@@ -13,8 +13,9 @@
 //   4. print each law's divider floor (divider_floor.hpp): the fastest any kernel keeping the
 //      law's correctly rounded square roots and divisions can be on this processor, as
 //      particle-steps/s and as a ratio to the LAMMPS speed just measured:
-//        floor mu_p=0: 12260 pairs x (3 sqrt + 1 div) = 43.2 us a step: at most 9.8e7
-//        particle-steps/s, ratio 17.8; orowan reaches 69% of it
+//        floor mu_p=0: 12326 pairs x (3 sqrt + 1 div) = 42.0 us a step: at most 1.0e8
+//        particle-steps/s, ratio 16.6; orowan reaches 69% of it
+//      (bench/results/lammps_comparison-2026-12-20-floor.txt, on one line)
 //
 // Speeds are those of a shared machine: run it on an idle one to quote them.
 
