@@ -426,40 +426,51 @@ class Generators:
                 if tuple(r[k] for k in self.CELL) in study]
 
     @staticmethod
+    def one_dislocation(row):
+        return row["numerically_valid"] == "1" and row["measured_single_dislocation"] == "1"
+
+    @staticmethod
     def within_rule(study, fast):
         """|mu_b(fast) - mu_b(study)| <= max(2 combined errors, 0.3% of the study's), the rule of
-        the step-accuracy runs, and both runs valid with one measured dislocation."""
+        the step-accuracy runs."""
         difference = number(fast, "mu_b") - number(study, "mu_b")
         error = math.hypot(number(fast, "mu_b_error"), number(study, "mu_b_error"))
         tolerance = max(2.0 * error, 0.003 * abs(number(study, "mu_b")))
-        valid = all(r["numerically_valid"] == "1" and r["measured_single_dislocation"] == "1"
-                    for r in (study, fast))
-        return difference, error, abs(difference) <= tolerance, valid
+        return difference, error, abs(difference) <= tolerance
 
     def fast_slice_table(self):
         if not os.path.exists(os.path.join(RESULTS, self.FAST_SLICE)):
             return f"`bench/results/{self.FAST_SLICE}` is not committed yet.\n"
         dt0 = 8.9e-6  # the study's step, campaigns/paper.yaml
         lines = ["| alpha | rate [1/s] | mu_p | e | dt / dt_0 | mu_b at dt_0 | mu_b paper-fast "
-                 "| difference | in errors | valid, one dislocation (both) | within the rule |",
-                 "|---|---|---|---|---|---|---|---|---|---|---|"]
+                 "| difference | in errors | one dislocation (dt_0, fast) "
+                 "| N(6-Z) alpha^1.5 (dt_0, fast) | verdict |",
+                 "|---|---|---|---|---|---|---|---|---|---|---|---|"]
         pairs = sorted(self.fast_slice_pairs(),
                        key=lambda p: tuple(float(p[1][k]) for k in self.CELL))
-        within = agreed = 0
+        judged = within = 0
         for study, fast in pairs:
-            difference, error, inside, valid = self.within_rule(study, fast)
-            within += inside and valid
-            agreed += valid
+            difference, error, inside = self.within_rule(study, fast)
+            if not self.one_dislocation(study):
+                verdict = "not judged (dt_0 run)"
+            else:
+                judged += 1
+                ok = inside and self.one_dislocation(fast)
+                within += ok
+                verdict = "within" if ok else "**outside**"
             mu = lambda r: f"{number(r, 'mu_b'):.4g} ± {number(r, 'mu_b_error'):.2g}"
+            flag = lambda r: "yes" if self.one_dislocation(r) else "no"
             lines.append(
                 f"| {fast['alpha']} | {fast['shear_rate']} | {float(fast['friction']):g} "
                 f"| {fast['restitution']} | {number(fast, 'time_step') / dt0:.3f} | {mu(study)} "
                 f"| {mu(fast)} | {100 * difference / number(study, 'mu_b'):+.2f}% "
-                f"| {difference / error:+.1f} | {'yes' if valid else '**no**'} "
-                f"| {'yes' if inside and valid else '**no**'} |")
+                f"| {difference / error:+.1f} | {flag(study)}, {flag(fast)} "
+                f"| {number(study, 'scaled_deficit'):.3f}, {number(fast, 'scaled_deficit'):.3f} "
+                f"| {verdict} |")
         lines.append("")
-        lines.append(f"{within} of {len(pairs)} runs within the rule; {agreed} of {len(pairs)} "
-                     f"pairs valid with one measured dislocation at both steps.")
+        lines.append(f"{within} of the {judged} runs whose dt_0 run is valid with one measured "
+                     f"dislocation are within the rule at paper-fast's step; "
+                     f"{len(pairs) - judged} of {len(pairs)} are not judged.")
         return "\n".join(lines) + "\n"
 
     def fast_slice_claims(self):
