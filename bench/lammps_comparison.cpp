@@ -32,8 +32,7 @@
 #include <vector>
 
 #include "divider_floor.hpp"
-#include "kernel/hertz_mindlin_tsuji.hpp"
-#include "kernel/hertz_tsuji.hpp"
+#include "kernel/contact_laws.hpp"
 #include "kernel/simulation.hpp"
 #include "reference/lammps_run.hpp"
 #include "stats/bulk_friction.hpp"
@@ -95,12 +94,6 @@ CaseResult run_case(const Simulation& relaxed, double friction, const Options& o
   const double steps = static_cast<double>(options.shear_steps);
   CaseResult result;
   result.friction = friction;
-  result.divider_mix =
-      friction > 0.0
-          ? orowan::bench::DividerMix{orowan::kernel::HertzMindlinTsuji::square_roots_per_pair,
-                                      orowan::kernel::HertzMindlinTsuji::divisions_per_pair}
-          : orowan::bench::DividerMix{orowan::kernel::HertzTsuji::square_roots_per_pair,
-                                      orowan::kernel::HertzTsuji::divisions_per_pair};
 
   // orowan: record only the last step (the virial is computed on recording steps only).
   // Each repeat starts from the same relaxed state; the fastest counts.
@@ -120,6 +113,11 @@ CaseResult run_case(const Simulation& relaxed, double friction, const Options& o
     }
   }
   result.orowan_speed = particle_count * steps / orowan_seconds;
+  // The divider work of the law the run used (contact_laws.hpp picks it from the kind).
+  result.divider_mix =
+      orowan::kernel::with_contact_law(simulation.contact_law(), {}, []<class Law>(const Law&) {
+        return orowan::bench::DividerMix{Law::square_roots_per_pair, Law::divisions_per_pair};
+      });
   spdlog::info("mu_p={}: orowan {} steps in {:.2f} s: {} particle-steps/s", friction,
                options.shear_steps, orowan_seconds, short_scientific(result.orowan_speed));
 

@@ -78,6 +78,18 @@ def number(row, key):
     return float(row[key]) if row[key] not in ("", "nan") else float("nan")
 
 
+def read_campaign(path):
+    """A campaign file (path from the repository's root) as YAML data."""
+    import yaml  # python3-yaml, a dependency of the figure tools
+    with open(os.path.join(ROOT, path)) as handle:
+        return yaml.safe_load(handle)
+
+
+def study_time_step():
+    """dt_0, the study's step (campaigns/paper.yaml): the unit of every dt / dt_0 column."""
+    return float(read_campaign("campaigns/paper.yaml")["time_step"])
+
+
 def size(row):
     return f"({row['N_x']},{row['N_y']})"
 
@@ -127,9 +139,7 @@ class Generators:
 
     def planned_shear_runs(self, campaign):
         """(size, alpha, rate, mu_p, e) of every shear run of a campaign file's grid."""
-        import yaml  # python3-yaml, a dependency of the figure tools
-        with open(os.path.join(ROOT, campaign)) as handle:
-            grid = yaml.safe_load(handle)["grid"]
+        grid = read_campaign(campaign)["grid"]
         products = grid if isinstance(grid, list) else [grid]
         runs = set()
         for p in products:
@@ -376,7 +386,6 @@ class Generators:
 
     def step_accuracy_verdict(self):
         """The cap the runs allow, by the rule stated on the page, against paper-fast's."""
-        import yaml
         rows = self.step_accuracy_rows("step_accuracy.csv")
         tested = rows[rows.variant != self.accuracy_table.REFERENCE]
         cell = self.accuracy_table.CELL
@@ -397,11 +406,8 @@ class Generators:
             lines.append(f"- {size}, alpha {alpha:g}, e {e:g}, mu_p {mu:g}, {rate:g} /s: rejected "
                          f"from {first:.2f} dt_0, accepted up to {limit:.2f} dt_0.")
         cap = min(limits) if limits else judged.dt_over_dt0.max()
-        def campaign(name):
-            with open(os.path.join(ROOT, "campaigns", name)) as handle:
-                return yaml.safe_load(handle)
-        study_time_step = float(campaign("paper.yaml")["time_step"])  # dt_0 of the CSV's columns
-        fast_max = float(campaign("paper-fast.yaml")["time_step"]["max"]) / study_time_step
+        fast_max = (float(read_campaign("campaigns/paper-fast.yaml")["time_step"]["max"])
+                    / study_time_step())
         lines.append(f"- The runs allow a cap of {cap:.2f} dt_0; `campaigns/paper-fast.yaml` caps "
                      f"at {fast_max:.2f} dt_0: "
                      + ("within it." if fast_max <= cap + 1e-9 else "**beyond it**."))
@@ -420,10 +426,15 @@ class Generators:
     CELL = ("N_x", "N_y", "alpha", "shear_rate", "friction", "restitution")
 
     def fast_slice_pairs(self):
-        study = {tuple(r[k] for k in self.CELL): r for r in read_table(self.SLICE)}
-        fast = read_table(self.FAST_SLICE)
-        return [(study[tuple(r[k] for k in self.CELL)], r) for r in fast
-                if tuple(r[k] for k in self.CELL) in study]
+        cell = lambda row: tuple(row[k] for k in self.CELL)
+        study = {cell(r): r for r in read_table(self.SLICE)}
+        return [(study[cell(r)], r) for r in read_table(self.FAST_SLICE) if cell(r) in study]
+
+    def fast_slice_missing(self):
+        """The note a block prints while paper-fast's slice table is not committed, else None."""
+        if os.path.exists(os.path.join(RESULTS, self.FAST_SLICE)):
+            return None
+        return f"`bench/results/{self.FAST_SLICE}` is not committed yet.\n"
 
     @staticmethod
     def one_dislocation(row):
@@ -439,9 +450,9 @@ class Generators:
         return difference, error, abs(difference) <= tolerance
 
     def fast_slice_table(self):
-        if not os.path.exists(os.path.join(RESULTS, self.FAST_SLICE)):
-            return f"`bench/results/{self.FAST_SLICE}` is not committed yet.\n"
-        dt0 = 8.9e-6  # the study's step, campaigns/paper.yaml
+        if self.fast_slice_missing():
+            return self.fast_slice_missing()
+        dt0 = study_time_step()
         lines = ["| alpha | rate [1/s] | mu_p | e | dt / dt_0 | mu_b at dt_0 | mu_b paper-fast "
                  "| difference | in errors | one dislocation (dt_0, fast) "
                  "| N(6-Z) alpha^1.5 (dt_0, fast) | verdict |",
@@ -475,8 +486,8 @@ class Generators:
 
     def fast_slice_claims(self):
         """The study's claims on the slice at dt_0 and on paper-fast's slice: the same verdicts?"""
-        if not os.path.exists(os.path.join(RESULTS, self.FAST_SLICE)):
-            return f"`bench/results/{self.FAST_SLICE}` is not committed yet.\n"
+        if self.fast_slice_missing():
+            return self.fast_slice_missing()
         verdicts = {}
         for label, rel in (("dt_0", self.SLICE), ("paper-fast", self.FAST_SLICE)):
             out = run([self.orowan, "claims", "campaigns/paper.claims.yaml",
